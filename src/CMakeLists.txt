@@ -1,0 +1,5 @@
+add_subdirectory(core)
+add_subdirectory(geometry)
+add_subdirectory(contact)
+add_subdirectory(bench)
+add_subdirectory(app)

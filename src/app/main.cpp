@@ -1,0 +1,2 @@
+// TEMPORARY: replaced by the app helper.
+int main() { return 0; }

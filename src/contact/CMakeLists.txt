@@ -1,0 +1,1 @@
+polydem_module(contact DEPS polydem::core PRIVATE_DEPS polydem::geometry)

@@ -1,0 +1,1 @@
+polydem_module(core DEPS fmt::fmt)

@@ -1,0 +1,6 @@
+include(GoogleTest)
+add_subdirectory(support)
+add_subdirectory(bench)
+add_subdirectory(unit/core)
+add_subdirectory(unit/geometry)
+add_subdirectory(unit/contact)

@@ -1,0 +1,1 @@
+# Google Benchmark drivers; filled by the narrow-phase work.
