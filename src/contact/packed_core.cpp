@@ -12,6 +12,9 @@ PackedCore::PackedCore(const geometry::ConvexCore &core, Real radius)
       vertex_edges_(core.vertex_edges), face_offsets_(core.face_offsets), face_vertices_(core.face_vertices),
       radius_(radius) {
   POLYDEM_VERIFY(radius >= 0, "PackedCore: the dilation radius must be >= 0");
+  POLYDEM_VERIFY(core.num_vertices() <= kMaxCoreFeatures && core.num_edges() <= kMaxCoreFeatures &&
+                     core.num_faces() <= kMaxCoreFeatures,
+                 "PackedCore: a core may have at most 512 vertices, edges and faces each");
   for (const Vec3 &v : vertices_) core_radius_ = std::max(core_radius_, norm(v));
   for (int e = 0; e < core.num_edges(); ++e) {
     const auto [a, b] = core.edges[e];

@@ -13,6 +13,9 @@
 
 namespace polydem::contact {
 
+/// Largest number of vertices, edges or faces of one core the narrow phase accepts.
+inline constexpr int kMaxCoreFeatures = 512;
+
 struct CoreView {
   int num_vertices = 0, num_edges = 0, num_faces = 0;
   const Vec3 *vertices = nullptr;

@@ -11,18 +11,20 @@ namespace polydem::contact {
 POLYDEM_HD int support_vertex(const CoreView &c, const Vec3 &dir_body, int hint);
 
 struct GjkCache {
-  Vec3 axis{0, 0, 0}; ///< last separating direction, world frame, from A towards B (0: none)
+  Vec3 axis{0, 0, 0}; ///< last axis, unit, world frame, from A towards B (0: none yet)
   int support_a = -1, support_b = -1;
 };
 
 struct GjkResult {
   bool intersect = false; ///< cores overlap (distance 0)
-  Real distance = 0;      ///< core distance (upper bound, converged to rel. tolerance)
+  /// Core distance (upper bound, converged to rel. tolerance); after an early exit
+  /// (gap >= stop_gap) it is set to gap, a lower bound, since the pair is known to be apart.
+  Real distance = 0;
   /// Lower bound on the core distance from the separating plane of `axis`:
   /// min_B dot(axis, x) - max_A dot(axis, x). Exact in the sense that dist >= gap always.
   Real gap = 0;
   Vec3 axis{0, 0, 0}; ///< unit, world frame, from A towards B
-  int iterations = 0;
+  int iterations = 0; ///< support-pair evaluations (1: early exit on the cached axis)
 };
 
 /// GJK on the scaled cores (radii ignored). Stops early, with `gap` >= stop_gap, as soon as a

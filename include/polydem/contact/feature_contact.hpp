@@ -1,0 +1,60 @@
+#pragma once
+// The narrow phase's output: feature contacts between two sphero-polyhedra A and B.
+// A feature is a vertex, edge or face of a core. Each contact names one feature of A and one of B;
+// its type is the unordered pair of kinds: vertex–vertex, vertex–edge, edge–edge, vertex–face.
+// Contacts whose features lie on a pair of antiparallel faces (within the detector's angular
+// tolerance), three or more of them, form one face–face contact (the corners of the faces'
+// overlap polygon); each then carries face_face = true and the two face ids.
+// Geometry in the world frame: normal n (unit, from A to B), overlap δ = r_A + r_B − d ≥ 0 with d
+// the core distance, contact point midway through the overlap, lever arms from the mass centres.
+
+#include <cstdint>
+
+#include "polydem/core/vec3.hpp"
+
+namespace polydem::contact {
+
+enum class FeatureKind : std::uint8_t { Vertex = 0, Edge = 1, Face = 2 };
+enum class ContactType : std::uint8_t { VertexVertex = 0, VertexEdge = 1, EdgeEdge = 2, VertexFace = 3 };
+
+const char *to_string(ContactType type);
+
+struct FeatureContact {
+  FeatureKind kind_a = FeatureKind::Vertex, kind_b = FeatureKind::Vertex;
+  int id_a = -1, id_b = -1;
+  ContactType type = ContactType::VertexVertex;
+  bool face_face = false;
+  int face_a = -1, face_b = -1; ///< the face–face contact's faces, -1 otherwise
+  Vec3 normal{0, 0, 0};         ///< unit, world frame, from A to B
+  Real distance = 0;            ///< core distance d (m)
+  Real overlap = 0;             ///< δ = r_A + r_B − d (m)
+  Vec3 point{0, 0, 0};          ///< world frame (m)
+  Vec3 lever_a{0, 0, 0}, lever_b{0, 0, 0}; ///< point − centre of A, of B (m)
+};
+
+enum class DetectStatus : std::uint8_t {
+  Ok = 0,
+  CoresIntersect = 1, ///< the cores overlap (d = 0): no feature contacts are reported
+  Overflow = 2        ///< more contacts than the buffer holds: the first `capacity` are kept
+};
+
+const char *to_string(DetectStatus status);
+
+/// Caller-owned output buffer: no allocation inside the detectors.
+struct ContactBuffer {
+  FeatureContact *contacts = nullptr;
+  int capacity = 0;
+  int count = 0;
+  DetectStatus status = DetectStatus::Ok;
+};
+
+struct DetectorOptions {
+  /// Angular tolerance α (rad) of the normal-cone tests on the vertex/edge side of a contact and
+  /// of the face–face test: features whose cone misses the contact normal by less than α count.
+  Real parallel_tol = 1e-2;
+};
+
+/// Largest number of feature contacts one pair may produce with the detectors' buffers.
+inline constexpr int kMaxPairContacts = 64;
+
+} // namespace polydem::contact

@@ -1,0 +1,109 @@
+#pragma once
+// Feature tests of the narrow phase, shared by the reference and the fast detector so that both
+// decide every borderline case with the same arithmetic (their outputs are compared exactly).
+//
+// Ownership: a point p outside a convex core lies in the Voronoi region of exactly one feature:
+//   face f    p − q ∥ n_f with q strictly inside f        (h = (p − v)·n_f > 0, all sides > 0)
+//   edge e    q strictly inside e, (p − q)·t_k ≤ 0 for the in-face inward normals t_k of its faces
+//   vertex v  (p − v)·u_k ≤ 0 for the unit directions u_k of its edges, away from v
+// Regions are open at the feature's relative interior and closed on its normal cone; a face and
+// its edge (an edge and its vertex) evaluate the very same expression on either side of the
+// shared boundary, so in floating point too no point is owned twice by neighbours.
+// Cone acceptance (tolerant): the contact direction n (unit, away from the core) lies within the
+// angular tolerance α of the feature's normal cone: n·u_k ≤ sin α (vertex), n·t_k ≤ sin α (edge).
+
+#include "polydem/contact/pair_frame.hpp"
+
+namespace polydem::contact {
+
+/// sin² of the smallest angle between two edges that are not treated as parallel.
+inline constexpr Real kEdgeParallelSin2 = 1e-12;
+
+struct PointProjection {
+  Vec3 q{0, 0, 0}; ///< closest point on the feature (same frame as p)
+  Real dist = 0;   ///< |p − q|
+};
+
+/// (p − v_k)·t_k for half-edge k of a face: > 0 on the face's side of that edge.
+POLYDEM_HD inline Real half_edge_side(const CoreView &c, Real s, int k, const Vec3 &p) {
+  return dot(p - scaled_vertex(c, s, c.face_vertices[k]), c.half_edge_inward[k]);
+}
+
+POLYDEM_HD inline bool face_owns_point(const CoreView &c, Real s, int f, const Vec3 &p, PointProjection &out) {
+  const int begin = c.face_offsets[f], end = c.face_offsets[f + 1];
+  const Vec3 n = c.face_normals[f];
+  const Real h = dot(p - scaled_vertex(c, s, c.face_vertices[begin]), n);
+  if (!(h > 0)) return false;
+  for (int k = begin; k < end; ++k)
+    if (!(half_edge_side(c, s, k, p) > 0)) return false;
+  out.q = p - h * n;
+  out.dist = h;
+  return true;
+}
+
+POLYDEM_HD inline bool edge_owns_point(const CoreView &c, Real s, int e, const Vec3 &p, PointProjection &out) {
+  const Vec3 a = scaled_vertex(c, s, c.edges[2 * e]), b = scaled_vertex(c, s, c.edges[2 * e + 1]);
+  const Vec3 u = c.edge_dirs[e];
+  const Real ta = dot(p - a, u);
+  if (!(ta > 0) || !(dot(p - b, u) < 0)) return false;
+  for (int side = 0; side < 2; ++side) {
+    const int k = c.edge_face_half_edge[2 * e + side];
+    if (k >= 0 && half_edge_side(c, s, k, p) > 0) return false;
+  }
+  out.q = a + ta * u;
+  out.dist = norm(p - out.q);
+  return true;
+}
+
+POLYDEM_HD inline bool vertex_owns_point(const CoreView &c, Real s, int i, const Vec3 &p, PointProjection &out) {
+  const Vec3 v = scaled_vertex(c, s, i);
+  for (int k = c.vertex_edge_offsets[i]; k < c.vertex_edge_offsets[i + 1]; ++k) {
+    const int e = c.vertex_edges[k];
+    const Real t = dot(p - v, c.edge_dirs[e]);
+    if (c.edges[2 * e] == i ? t > 0 : t < 0) return false;
+  }
+  out.q = v;
+  out.dist = norm(p - v);
+  return true;
+}
+
+/// n: unit, body frame, pointing away from the core.
+POLYDEM_HD inline bool vertex_cone_accepts(const CoreView &c, int i, const Vec3 &n, Real sin_tol) {
+  for (int k = c.vertex_edge_offsets[i]; k < c.vertex_edge_offsets[i + 1]; ++k) {
+    const int e = c.vertex_edges[k];
+    const Real t = dot(n, c.edge_dirs[e]);
+    if ((c.edges[2 * e] == i ? t : -t) > sin_tol) return false;
+  }
+  return true;
+}
+
+POLYDEM_HD inline bool edge_cone_accepts(const CoreView &c, int e, const Vec3 &n, Real sin_tol) {
+  for (int side = 0; side < 2; ++side) {
+    const int k = c.edge_face_half_edge[2 * e + side];
+    if (k >= 0 && dot(n, c.half_edge_inward[k]) > sin_tol) return false;
+  }
+  return true;
+}
+
+struct EdgeEdgeProjection {
+  Vec3 pa{0, 0, 0}, pb{0, 0, 0}; ///< closest points on edge a and edge b
+  Real dist = 0;
+};
+
+/// Closest points of two non-parallel edges a0 + s·ua (0 < s < la) and b0 + t·ub (0 < t < lb),
+/// both strictly inside their edges; false for parallel edges (left to their end vertices).
+POLYDEM_HD inline bool edge_edge_interior(const Vec3 &a0, const Vec3 &ua, Real la, const Vec3 &b0, const Vec3 &ub,
+                                          Real lb, EdgeEdgeProjection &out) {
+  const Vec3 w = a0 - b0;
+  const Real c = dot(ua, ub), denom = 1 - c * c;
+  if (!(denom > kEdgeParallelSin2)) return false;
+  const Real d = dot(ua, w), e = dot(ub, w);
+  const Real s = (c * e - d) / denom, t = (e - c * d) / denom;
+  if (!(s > 0 && s < la && t > 0 && t < lb)) return false;
+  out.pa = a0 + s * ua;
+  out.pb = b0 + t * ub;
+  out.dist = norm(out.pb - out.pa);
+  return true;
+}
+
+} // namespace polydem::contact

@@ -1,0 +1,131 @@
+#include "pair_contacts.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace polydem::contact::detail {
+
+namespace {
+
+void append(const PairContext &ctx, FeatureKind ka, int ia, FeatureKind kb, int ib, ContactType type,
+            const Vec3 &p_a, const Vec3 &q_b, const Vec3 &n, Real dist, ContactBuffer &out) {
+  if (out.count >= out.capacity) {
+    out.status = DetectStatus::Overflow;
+    return;
+  }
+  FeatureContact &c = out.contacts[out.count++];
+  c = FeatureContact{};
+  c.kind_a = ka;
+  c.id_a = ia;
+  c.kind_b = kb;
+  c.id_b = ib;
+  c.type = type;
+  c.distance = dist;
+  c.overlap = ctx.reach - dist;
+  // Midway between the two dilated surfaces along n: p + n r_A and q − n r_B (A's frame).
+  const Vec3 mid = Real(0.5) * ((p_a + ctx.ra * n) + (q_b - ctx.rb * n));
+  c.normal = rotate(ctx.pa.q, n);
+  c.lever_a = rotate(ctx.pa.q, mid);
+  c.point = ctx.pa.x + c.lever_a;
+  c.lever_b = c.point - ctx.pb.x;
+}
+
+ContactType type_with_vertex(FeatureKind other) {
+  switch (other) {
+  case FeatureKind::Vertex: return ContactType::VertexVertex;
+  case FeatureKind::Edge: return ContactType::VertexEdge;
+  case FeatureKind::Face: return ContactType::VertexFace;
+  }
+  return ContactType::VertexVertex;
+}
+
+/// A's vertex at p_a (A frame) / p_b (B frame) owned by B's feature with projection pr (B frame).
+void accept_vertex_a(const PairContext &ctx, int i, const Vec3 &p_a, const Vec3 &p_b, FeatureKind kb, int ib,
+                     const PointProjection &pr, ContactBuffer &out) {
+  if (!(pr.dist > 0 && pr.dist < ctx.reach)) return;
+  const Vec3 n = ctx.frame.dir_b_to_a((pr.q - p_b) / pr.dist);
+  if (!vertex_cone_accepts(ctx.a, i, n, ctx.sin_tol)) return;
+  append(ctx, FeatureKind::Vertex, i, kb, ib, type_with_vertex(kb), p_a, ctx.frame.b_to_a(pr.q), n, pr.dist, out);
+}
+
+/// B's vertex at p_a (A frame) owned by A's feature with projection pr (A frame).
+void accept_vertex_b(const PairContext &ctx, int j, const Vec3 &p_a, FeatureKind ka, int ia,
+                     const PointProjection &pr, ContactBuffer &out) {
+  if (!(pr.dist > 0 && pr.dist < ctx.reach)) return;
+  const Vec3 n = (p_a - pr.q) / pr.dist;
+  if (!vertex_cone_accepts(ctx.b, j, ctx.frame.dir_a_to_b(-n), ctx.sin_tol)) return;
+  append(ctx, ka, ia, FeatureKind::Vertex, j, type_with_vertex(ka), pr.q, p_a, n, pr.dist, out);
+}
+
+} // namespace
+
+PairContext make_context(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb,
+                         const DetectorOptions &opt) {
+  const Real ra = a.radius * pa.scale, rb = b.radius * pb.scale;
+  return {a, b, pa, pb, make_pair_frame(pa, pb), ra, rb, ra + rb, std::sin(opt.parallel_tol),
+          std::cos(opt.parallel_tol)};
+}
+
+void vertex_a_contacts(const PairContext &ctx, int i, const FeatureList &bf, ContactBuffer &out) {
+  const Vec3 p_a = scaled_vertex(ctx.a, ctx.frame.sa, i);
+  const Vec3 p_b = ctx.frame.a_to_b(p_a);
+  const Real sb = ctx.frame.sb;
+  PointProjection pr;
+  for (int k = 0; k < bf.num_faces; ++k)
+    if (face_owns_point(ctx.b, sb, bf.faces[k], p_b, pr))
+      accept_vertex_a(ctx, i, p_a, p_b, FeatureKind::Face, bf.faces[k], pr, out);
+  for (int k = 0; k < bf.num_edges; ++k)
+    if (edge_owns_point(ctx.b, sb, bf.edges[k], p_b, pr))
+      accept_vertex_a(ctx, i, p_a, p_b, FeatureKind::Edge, bf.edges[k], pr, out);
+  for (int k = 0; k < bf.num_vertices; ++k)
+    if (vertex_owns_point(ctx.b, sb, bf.vertices[k], p_b, pr))
+      accept_vertex_a(ctx, i, p_a, p_b, FeatureKind::Vertex, bf.vertices[k], pr, out);
+}
+
+void vertex_b_contacts(const PairContext &ctx, int j, const FeatureList &af, ContactBuffer &out) {
+  const Vec3 p_a = ctx.frame.b_to_a(scaled_vertex(ctx.b, ctx.frame.sb, j));
+  const Real sa = ctx.frame.sa;
+  PointProjection pr;
+  for (int k = 0; k < af.num_faces; ++k)
+    if (face_owns_point(ctx.a, sa, af.faces[k], p_a, pr))
+      accept_vertex_b(ctx, j, p_a, FeatureKind::Face, af.faces[k], pr, out);
+  for (int k = 0; k < af.num_edges; ++k)
+    if (edge_owns_point(ctx.a, sa, af.edges[k], p_a, pr))
+      accept_vertex_b(ctx, j, p_a, FeatureKind::Edge, af.edges[k], pr, out);
+}
+
+void edge_edge_contact(const PairContext &ctx, int ea, int eb, const Vec3 &b0, ContactBuffer &out) {
+  const Vec3 a0 = scaled_vertex(ctx.a, ctx.frame.sa, ctx.a.edges[2 * ea]);
+  const Vec3 ua = ctx.a.edge_dirs[ea], ub = ctx.frame.dir_b_to_a(ctx.b.edge_dirs[eb]);
+  EdgeEdgeProjection pr;
+  if (!edge_edge_interior(a0, ua, ctx.frame.sa * ctx.a.edge_lengths[ea], b0, ub,
+                          ctx.frame.sb * ctx.b.edge_lengths[eb], pr))
+    return;
+  if (!(pr.dist > 0 && pr.dist < ctx.reach)) return;
+  const Vec3 n = (pr.pb - pr.pa) / pr.dist;
+  if (!edge_cone_accepts(ctx.a, ea, n, ctx.sin_tol)) return;
+  if (!edge_cone_accepts(ctx.b, eb, ctx.frame.dir_a_to_b(-n), ctx.sin_tol)) return;
+  append(ctx, FeatureKind::Edge, ea, FeatureKind::Edge, eb, ContactType::EdgeEdge, pr.pa, pr.pb, n, pr.dist, out);
+}
+
+const int *iota_ids() {
+  static const std::array<int, kMaxCoreFeatures> ids = [] {
+    std::array<int, kMaxCoreFeatures> v{};
+    for (int k = 0; k < kMaxCoreFeatures; ++k) v[k] = k;
+    return v;
+  }();
+  return ids.data();
+}
+
+void finish_contacts(const PairContext &ctx, ContactBuffer &out) {
+  const auto key = [](const FeatureContact &c) {
+    return std::array<int, 5>{static_cast<int>(c.type), static_cast<int>(c.kind_a), c.id_a,
+                              static_cast<int>(c.kind_b), c.id_b};
+  };
+  std::sort(out.contacts, out.contacts + out.count,
+            [&](const FeatureContact &x, const FeatureContact &y) { return key(x) < key(y); });
+  group_face_face(ctx, out);
+}
+
+} // namespace polydem::contact::detail

@@ -1,0 +1,49 @@
+#pragma once
+// Internal to the contact module: the per-feature contact rules shared by both detectors. Each
+// routine tests one feature of one body against a list of candidate features of the other and
+// appends accepted contacts; the reference passes every feature, the fast detector the pruned
+// candidates. Same inputs, same arithmetic, same decisions.
+
+#include "polydem/contact/detector.hpp"
+#include "polydem/contact/feature_tests.hpp"
+
+namespace polydem::contact::detail {
+
+/// Feature ids to visit, by kind.
+struct FeatureList {
+  const int *vertices = nullptr;
+  int num_vertices = 0;
+  const int *edges = nullptr;
+  int num_edges = 0;
+  const int *faces = nullptr;
+  int num_faces = 0;
+};
+
+struct PairContext {
+  const CoreView &a;
+  const CoreView &b;
+  const Pose &pa;
+  const Pose &pb;
+  PairFrame frame;
+  Real ra, rb, reach, sin_tol, cos_tol;
+};
+
+PairContext make_context(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb,
+                         const DetectorOptions &opt);
+
+/// Vertex i of A against B's candidate faces, edges and vertices.
+void vertex_a_contacts(const PairContext &ctx, int i, const FeatureList &b_features, ContactBuffer &out);
+/// Vertex j of B against A's candidate faces and edges.
+void vertex_b_contacts(const PairContext &ctx, int j, const FeatureList &a_features, ContactBuffer &out);
+/// Edge ea of A against edge eb of B. `b0` is B's edge start vertex already mapped into A's frame.
+void edge_edge_contact(const PairContext &ctx, int ea, int eb, const Vec3 &b0, ContactBuffer &out);
+
+/// Canonical order, then face–face grouping.
+void finish_contacts(const PairContext &ctx, ContactBuffer &out);
+/// Marks the contacts that lie on one antiparallel face pair, three or more, as a face–face contact.
+void group_face_face(const PairContext &ctx, ContactBuffer &out);
+
+/// Ids 0..kMaxCoreFeatures-1 (the reference's "every feature").
+const int *iota_ids();
+
+} // namespace polydem::contact::detail

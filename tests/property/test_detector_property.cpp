@@ -1,0 +1,71 @@
+// Fast detector == reference detector on ≥ 100 000 random pose pairs of Voronoi shapes, boxes,
+// tetrahedra, spheres, capsules and plates — generic, near-touching, face-parallel, edge-parallel
+// and apart — each pair also revisited after a small motion with the warm cache.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "pose_generator.hpp"
+
+using namespace polydem;
+using namespace polydem::test;
+
+namespace {
+
+/// Empty when equal; else what differs.
+std::string compare(const Detected &ref, const Detected &fast) {
+  if (ref.status != fast.status)
+    return std::string("status ") + contact::to_string(ref.status) + " vs " + contact::to_string(fast.status);
+  if (ref.contacts.size() != fast.contacts.size())
+    return "count " + std::to_string(ref.contacts.size()) + " vs " + std::to_string(fast.contacts.size());
+  for (size_t k = 0; k < ref.contacts.size(); ++k) {
+    const auto &r = ref.contacts[k], &f = fast.contacts[k];
+    if (r.kind_a != f.kind_a || r.id_a != f.id_a || r.kind_b != f.kind_b || r.id_b != f.id_b || r.type != f.type)
+      return "features of contact " + std::to_string(k);
+    if (r.face_face != f.face_face || r.face_a != f.face_a || r.face_b != f.face_b)
+      return "face-face grouping of contact " + std::to_string(k);
+    const Real scale = std::max(std::abs(r.overlap), r.overlap + r.distance);
+    if (!(std::abs(r.overlap - f.overlap) <= 1e-12 * scale)) return "overlap of contact " + std::to_string(k);
+    if (!(norm(r.normal - f.normal) <= 1e-12)) return "normal of contact " + std::to_string(k);
+  }
+  return {};
+}
+
+TEST(DetectorProperty, FastEqualsReferenceOnRandomPosePairs) {
+  const auto bodies = property_bodies();
+  Rng rng(20261214);
+  constexpr int kPairs = 50000; // each visited twice: 100 000 comparisons
+  std::map<std::string, int> kinds, with_contacts, face_face;
+  int failures = 0, compared = 0;
+  for (int s = 0; s < kPairs; ++s) {
+    const PosePair pp = random_pose_pair(bodies, rng);
+    const Body &a = bodies[pp.body_a], &b = bodies[pp.body_b];
+    contact::GjkCache cache;
+    contact::Pose pb = pp.pb;
+    for (int visit = 0; visit < 2; ++visit) {
+      if (visit == 1) pb = nudge(pb, pp.pb.scale * b.shape.bounding_radius, rng);
+      const Detected ref = detect_ref(a, pp.pa, b, pb), fast = detect_fast(a, pp.pa, b, pb, cache);
+      ++compared;
+      const std::string diff = compare(ref, fast);
+      if (!diff.empty() && ++failures <= 10)
+        ADD_FAILURE() << "pair " << s << " visit " << visit << " (" << to_string(pp.kind) << ", bodies " << pp.body_a
+                      << "/" << pp.body_b << "): " << diff;
+      const std::string k = to_string(pp.kind);
+      ++kinds[k];
+      with_contacts[k] += !ref.contacts.empty();
+      face_face[k] += !ref.contacts.empty() && ref.contacts[0].face_face;
+    }
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_GE(compared, 100000);
+  for (const auto &[k, n] : kinds) {
+    std::printf("  %-14s %6d visits, %6d with contacts, %6d face-face\n", k.c_str(), n, with_contacts[k], face_face[k]);
+    EXPECT_GT(with_contacts[k] + (k == "apart" ? n : 0), n / 10) << k; // the generator really makes contacts
+  }
+  EXPECT_GT(face_face["face-parallel"], kinds["face-parallel"] / 10);
+}
+
+} // namespace

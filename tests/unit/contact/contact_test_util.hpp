@@ -1,0 +1,53 @@
+#pragma once
+// Test bodies for the narrow phase: a shape template with its packed core, and a detector call
+// returning the contacts as a vector.
+
+#include <vector>
+
+#include "polydem/contact/detector.hpp"
+#include "polydem/contact/packed_core.hpp"
+#include "polydem/geometry/factories.hpp"
+#include "polydem/geometry/hull.hpp"
+#include "polydem/geometry/shape_template.hpp"
+
+namespace polydem::test {
+
+struct Body {
+  geometry::ShapeTemplate shape;
+  contact::PackedCore packed;
+  Body(geometry::ConvexCore core, Real radius)
+      : shape(geometry::make_template("test", std::move(core), radius)), packed(shape.core, radius) {}
+  explicit Body(geometry::ShapeTemplate t) : shape(std::move(t)), packed(shape.core, shape.radius) {}
+  contact::CoreView view() const { return packed.view(); }
+};
+
+struct Detected {
+  contact::DetectStatus status;
+  std::vector<contact::FeatureContact> contacts;
+};
+
+inline Detected detect_ref(const Body &a, const contact::Pose &pa, const Body &b, const contact::Pose &pb,
+                           contact::DetectorOptions opt = {}) {
+  std::vector<contact::FeatureContact> buf(contact::kMaxPairContacts);
+  contact::ContactBuffer out{buf.data(), contact::kMaxPairContacts};
+  contact::detect_reference(a.view(), pa, b.view(), pb, opt, out);
+  buf.resize(out.count);
+  return {out.status, buf};
+}
+
+inline Detected detect_fast(const Body &a, const contact::Pose &pa, const Body &b, const contact::Pose &pb,
+                            contact::GjkCache &cache, contact::DetectorOptions opt = {}) {
+  std::vector<contact::FeatureContact> buf(contact::kMaxPairContacts);
+  contact::ContactBuffer out{buf.data(), contact::kMaxPairContacts};
+  contact::detect_fast(a.view(), pa, b.view(), pb, opt, cache, out);
+  buf.resize(out.count);
+  return {out.status, buf};
+}
+
+inline int count_type(const Detected &d, contact::ContactType t) {
+  int n = 0;
+  for (const auto &c : d.contacts) n += c.type == t;
+  return n;
+}
+
+} // namespace polydem::test
