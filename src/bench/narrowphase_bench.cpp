@@ -1,12 +1,111 @@
 #include "polydem/bench/narrowphase_bench.hpp"
 
+#include <chrono>
+
+#include "polydem/bench/pose_pairs.hpp"
 #include "polydem/core/error.hpp"
+#include "polydem/geometry/voronoi.hpp"
 
 namespace polydem::bench {
 
-NarrowphaseBenchResult run_narrowphase_bench(const NarrowphaseBenchOptions &) {
-  POLYDEM_VERIFY(false, "TEMPORARY: narrowphase bench not written yet");
-  return {};
+namespace {
+
+constexpr int kShapes = 12;
+constexpr Real kStep = 2e-4; ///< motion per visit, relative to the size (a DEM step moves little)
+
+/// Target core distance as a multiple of r_A + r_B: apart pairs (bounding spheres overlapping),
+/// touching pairs (overlap up to 70 % of the reach).
+Real target_factor(PairCategory category, Rng &rng) {
+  return category == PairCategory::Apart ? uniform(rng, 1.1, 4.0) : uniform(rng, 0.3, 0.95);
+}
+
+} // namespace
+
+NarrowphaseWorkload::NarrowphaseWorkload(const NarrowphaseBenchOptions &opt, PairCategory category)
+    : visits_(opt.revisits), buffer_(contact::kMaxPairContacts) {
+  POLYDEM_VERIFY(opt.pairs >= 1 && opt.revisits >= 1, "narrowphase bench: pairs and revisits must be >= 1");
+  geometry::VoronoiOptions vo;
+  vo.seed = opt.seed;
+  vo.count = kShapes;
+  std::vector<Real> bound;
+  for (const auto &t : geometry::voronoi_shapes(vo)) {
+    cores_.push_back(std::make_unique<contact::PackedCore>(t.core, t.radius));
+    bound.push_back(t.bounding_radius);
+  }
+  Rng rng(opt.seed * 7919 + static_cast<std::uint64_t>(category));
+  while (static_cast<int>(pairs_.size()) < opt.pairs) {
+    Pair p{static_cast<int>(uniform(rng, 0, kShapes)), static_cast<int>(uniform(rng, 0, kShapes)), {}, {}, {}};
+    const contact::CoreView a = cores_[p.a]->view(), b = cores_[p.b]->view();
+    p.pa = {random_in_ball(rng, 1), random_rotation(rng), 1};
+    contact::Pose pb{{0, 0, 0}, random_rotation(rng), 1};
+    const Real reach = a.radius + b.radius, extent = bound[p.a] + bound[p.b];
+    pb = place_at_distance(a, p.pa, b, pb, {0, 0, 0}, random_unit(rng), reach * target_factor(category, rng), extent);
+    if (norm(pb.x - p.pa.x) >= extent) continue; // bounding spheres must overlap
+    for (int v = 0; v < opt.revisits; ++v) {
+      p.pb.push_back(pb);
+      pb = nudge(pb, bound[p.b], kStep, rng);
+    }
+    pairs_.push_back(std::move(p));
+  }
+}
+
+NarrowphaseWorkload::~NarrowphaseWorkload() = default;
+
+double NarrowphaseWorkload::mean_vertices() const {
+  double n = 0;
+  for (const auto &c : cores_) n += c->view().num_vertices;
+  return n / static_cast<double>(cores_.size());
+}
+
+long NarrowphaseWorkload::step_reference(int visit) {
+  long found = 0;
+  const contact::DetectorOptions opt;
+  for (const Pair &p : pairs_) {
+    contact::ContactBuffer out{buffer_.data(), contact::kMaxPairContacts};
+    contact::detect_reference(cores_[p.a]->view(), p.pa, cores_[p.b]->view(), p.pb[visit], opt, out);
+    found += out.count;
+  }
+  return found;
+}
+
+long NarrowphaseWorkload::step_fast(int visit) {
+  long found = 0;
+  const contact::DetectorOptions opt;
+  for (Pair &p : pairs_) {
+    contact::ContactBuffer out{buffer_.data(), contact::kMaxPairContacts};
+    contact::detect_fast(cores_[p.a]->view(), p.pa, cores_[p.b]->view(), p.pb[visit], opt, p.cache, out);
+    found += out.count;
+  }
+  return found;
+}
+
+namespace {
+
+/// ns per pair visit over all visits; `contacts` gets the contacts per pair visit.
+template <class Step> double time_steps(NarrowphaseWorkload &w, Step step, double &contacts) {
+  long found = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int v = 0; v < w.visits(); ++v) found += step(v);
+  const auto t1 = std::chrono::steady_clock::now();
+  const double visits = static_cast<double>(w.visits()) * w.pairs();
+  contacts = static_cast<double>(found) / visits;
+  return std::chrono::duration<double, std::nano>(t1 - t0).count() / visits;
+}
+
+} // namespace
+
+NarrowphaseBenchResult run_narrowphase_bench(const NarrowphaseBenchOptions &opt) {
+  NarrowphaseBenchResult r;
+  double contacts = 0, ref_contacts = 0;
+  NarrowphaseWorkload apart(opt, PairCategory::Apart), touching(opt, PairCategory::Touching);
+  r.vertices = apart.mean_vertices();
+  r.reference_apart_ns = time_steps(apart, [&](int v) { return apart.step_reference(v); }, contacts);
+  r.fast_apart_ns = time_steps(apart, [&](int v) { return apart.step_fast(v); }, contacts);
+  r.reference_touching_ns = time_steps(touching, [&](int v) { return touching.step_reference(v); }, ref_contacts);
+  r.fast_touching_ns = time_steps(touching, [&](int v) { return touching.step_fast(v); }, contacts);
+  POLYDEM_VERIFY(contacts == ref_contacts, "narrowphase bench: fast and reference detectors disagree");
+  r.contacts_per_touching_pair = contacts;
+  return r;
 }
 
 } // namespace polydem::bench

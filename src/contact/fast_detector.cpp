@@ -1,8 +1,12 @@
-// The fast detector: GJK (warm-started) proves most pairs apart at once; otherwise its axis n
+// The fast detector. GJK (warm-started) proves most pairs apart at once; otherwise its axis n
 // (unit, A towards B) bounds a slab outside which no feature can be within reach:
-//   p ∈ A within reach of B  ⇒  n·p > min_B n·x − reach,   q ∈ B within reach of A  ⇒  n·q < max_A n·x + reach
+//   p ∈ A within ρ of B  ⇒  n·p > min_B n·x − ρ,   q ∈ B within ρ of A  ⇒  n·q < max_A n·x + ρ
 // (|n| = 1), with a small relative margin for rounding. Only features with a vertex inside the
 // slab are tested, with the very routines of the reference, so the contact sets are identical.
+// The candidates are taken with ρ = reach + skin and cached with the relative pose: while every
+// point of B has moved by less than the skin relative to A, a feature within reach now was
+// within reach + skin then, so the lists still hold every feature that can touch (and while the
+// cores cannot have met: the slack is also capped by the core distance lower bound).
 
 #include <algorithm>
 #include <limits>
@@ -41,22 +45,76 @@ template <class Height> void select(const CoreView &c, Height height, Real thres
       }
 }
 
+/// Upper bound on how far any point of B (|x| ≤ rb in B's frame) moved in A's frame since the
+/// cache's reference relative pose: |Δt| + 2 rb |vec(q_ref* q)| (the chord of the rotation).
+Real motion_bound(const PairCache &cache, const PairFrame &fr, Real rb) {
+  const Quat d = conj(cache.ref_q) * fr.q_rel;
+  return norm(fr.t_rel - cache.ref_t) + 2 * rb * std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+}
+
+void run_tests(const detail::PairContext &ctx, const detail::FeatureList &la, const detail::FeatureList &lb,
+               ContactBuffer &out) {
+  for (int k = 0; k < la.num_vertices; ++k) detail::vertex_a_contacts(ctx, la.vertices[k], lb, out);
+  for (int k = 0; k < lb.num_vertices; ++k) detail::vertex_b_contacts(ctx, lb.vertices[k], la, out);
+  for (int kb = 0; kb < lb.num_edges; ++kb) {
+    const detail::MappedEdge mb = detail::map_edge_b(ctx, lb.edges[kb]);
+    for (int ka = 0; ka < la.num_edges; ++ka) detail::edge_edge_contact(ctx, la.edges[ka], mb, out);
+  }
+  detail::finish_contacts(ctx, out);
+}
+
+/// Stores the candidate lists in the cache; false when one does not fit.
+bool store(const Candidates &ca, const Candidates &cb, PairCache &cache) {
+  const int *lists[6] = {ca.vertices, ca.edges, ca.faces, cb.vertices, cb.edges, cb.faces};
+  const int counts[6] = {ca.nv, ca.ne, ca.nf, cb.nv, cb.ne, cb.nf};
+  for (int l = 0; l < 6; ++l)
+    if (counts[l] > PairCache::kMaxListed) return false;
+  for (int l = 0; l < 6; ++l) {
+    cache.count[l] = static_cast<std::uint8_t>(counts[l]);
+    for (int k = 0; k < counts[l]; ++k) cache.ids[l][k] = static_cast<std::uint16_t>(lists[l][k]);
+  }
+  return true;
+}
+
+void run_cached(const detail::PairContext &ctx, const PairCache &cache, ContactBuffer &out) {
+  int ids[6][PairCache::kMaxListed];
+  for (int l = 0; l < 6; ++l)
+    for (int k = 0; k < cache.count[l]; ++k) ids[l][k] = cache.ids[l][k];
+  const detail::FeatureList la{ids[0], cache.count[0], ids[1], cache.count[1], ids[2], cache.count[2]};
+  const detail::FeatureList lb{ids[3], cache.count[3], ids[4], cache.count[4], ids[5], cache.count[5]};
+  run_tests(ctx, la, lb, out);
+}
+
 } // namespace
 
 void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb, const DetectorOptions &opt,
-                 GjkCache &cache, ContactBuffer &out) {
+                 PairCache &cache, ContactBuffer &out) {
   out.count = 0;
   out.status = DetectStatus::Ok;
   const detail::PairContext ctx = detail::make_context(a, pa, b, pb, opt);
   const PairFrame &fr = ctx.frame;
-  const Real margin = kPruneRel * (ctx.reach + fr.sa * a.core_radius + fr.sb * b.core_radius);
-  const GjkResult g = gjk_distance(a, pa, b, pb, ctx.reach + margin, cache);
+  const Real size = fr.sa * a.core_radius + fr.sb * b.core_radius;
+  const Real margin = kPruneRel * (ctx.reach + size);
+  if (cache.state != PairCache::State::Empty && motion_bound(cache, fr, fr.sb * b.core_radius) < cache.slack) {
+    if (cache.state == PairCache::State::Near) run_cached(ctx, cache, out);
+    return;
+  }
+  const Real skin = opt.candidate_skin * ctx.reach;
+  const Real rho = ctx.reach + skin;
+  cache.state = PairCache::State::Empty;
+  const GjkResult g = gjk_distance(a, pa, b, pb, rho + skin + margin, cache.gjk);
   if (g.intersect) {
     out.status = DetectStatus::CoresIntersect;
     return;
   }
-  if (g.gap >= ctx.reach + margin) return;
-
+  cache.ref_q = fr.q_rel;
+  cache.ref_t = fr.t_rel;
+  // The slack keeps a 2·margin safety for the rounding of the motion bound itself.
+  if (g.gap >= ctx.reach + margin) {
+    cache.state = PairCache::State::Apart;
+    cache.slack = g.gap - ctx.reach - 2 * margin;
+    return;
+  }
   const Vec3 n = rotate_inv(pa.q, g.axis), nb = fr.dir_a_to_b(n);
   const Real offset_b = dot(n, fr.t_rel);
   const auto height_a = [&](int i) { return fr.sa * dot(n, a.vertices[i]); };
@@ -64,19 +122,14 @@ void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pos
   Real max_a = -std::numeric_limits<Real>::infinity(), min_b = std::numeric_limits<Real>::infinity();
   for (int i = 0; i < a.num_vertices; ++i) max_a = std::max(max_a, height_a(i));
   for (int j = 0; j < b.num_vertices; ++j) min_b = std::min(min_b, height_b(j));
-
   Candidates ca, cb;
-  select(a, height_a, min_b - ctx.reach - margin, +1, ca);
-  select(b, height_b, max_a + ctx.reach + margin, -1, cb);
-  const detail::FeatureList la = ca.list(), lb = cb.list();
-  for (int k = 0; k < ca.nv; ++k) detail::vertex_a_contacts(ctx, ca.vertices[k], lb, out);
-  for (int k = 0; k < cb.nv; ++k) detail::vertex_b_contacts(ctx, cb.vertices[k], la, out);
-  for (int kb = 0; kb < cb.ne; ++kb) {
-    const int eb = cb.edges[kb];
-    const Vec3 b0 = fr.b_to_a(scaled_vertex(b, fr.sb, b.edges[2 * eb]));
-    for (int ka = 0; ka < ca.ne; ++ka) detail::edge_edge_contact(ctx, ca.edges[ka], eb, b0, out);
+  select(a, height_a, min_b - rho - margin, +1, ca);
+  select(b, height_b, max_a + rho + margin, -1, cb);
+  if (store(ca, cb, cache)) {
+    cache.state = PairCache::State::Near;
+    cache.slack = std::min(skin, g.gap) - 2 * margin;
   }
-  detail::finish_contacts(ctx, out);
+  run_tests(ctx, ca.list(), cb.list(), out);
 }
 
 } // namespace polydem::contact

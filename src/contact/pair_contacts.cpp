@@ -95,13 +95,18 @@ void vertex_b_contacts(const PairContext &ctx, int j, const FeatureList &af, Con
       accept_vertex_b(ctx, j, p_a, FeatureKind::Edge, af.edges[k], pr, out);
 }
 
-void edge_edge_contact(const PairContext &ctx, int ea, int eb, const Vec3 &b0, ContactBuffer &out) {
+MappedEdge map_edge_b(const PairContext &ctx, int eb) {
+  return {eb, ctx.frame.b_to_a(scaled_vertex(ctx.b, ctx.frame.sb, ctx.b.edges[2 * eb])),
+          ctx.frame.dir_b_to_a(ctx.b.edge_dirs[eb]), ctx.frame.sb * ctx.b.edge_lengths[eb]};
+}
+
+void edge_edge_contact(const PairContext &ctx, int ea, const MappedEdge &mb, ContactBuffer &out) {
   const Vec3 a0 = scaled_vertex(ctx.a, ctx.frame.sa, ctx.a.edges[2 * ea]);
-  const Vec3 ua = ctx.a.edge_dirs[ea], ub = ctx.frame.dir_b_to_a(ctx.b.edge_dirs[eb]);
   EdgeEdgeProjection pr;
-  if (!edge_edge_interior(a0, ua, ctx.frame.sa * ctx.a.edge_lengths[ea], b0, ub,
-                          ctx.frame.sb * ctx.b.edge_lengths[eb], pr))
+  if (!edge_edge_interior(a0, ctx.a.edge_dirs[ea], ctx.frame.sa * ctx.a.edge_lengths[ea], mb.start, mb.dir,
+                          mb.length, pr))
     return;
+  const int eb = mb.id;
   if (!(pr.dist > 0 && pr.dist < ctx.reach)) return;
   const Vec3 n = (pr.pb - pr.pa) / pr.dist;
   if (!edge_cone_accepts(ctx.a, ea, n, ctx.sin_tol)) return;

@@ -35,8 +35,15 @@ PairContext make_context(const CoreView &a, const Pose &pa, const CoreView &b, c
 void vertex_a_contacts(const PairContext &ctx, int i, const FeatureList &b_features, ContactBuffer &out);
 /// Vertex j of B against A's candidate faces and edges.
 void vertex_b_contacts(const PairContext &ctx, int j, const FeatureList &a_features, ContactBuffer &out);
-/// Edge ea of A against edge eb of B. `b0` is B's edge start vertex already mapped into A's frame.
-void edge_edge_contact(const PairContext &ctx, int ea, int eb, const Vec3 &b0, ContactBuffer &out);
+/// An edge of B mapped into A's frame (once per edge, then tested against many edges of A).
+struct MappedEdge {
+  int id;
+  Vec3 start, dir;
+  Real length;
+};
+MappedEdge map_edge_b(const PairContext &ctx, int eb);
+/// Edge ea of A against a mapped edge of B.
+void edge_edge_contact(const PairContext &ctx, int ea, const MappedEdge &eb, ContactBuffer &out);
 
 /// Canonical order, then face–face grouping.
 void finish_contacts(const PairContext &ctx, ContactBuffer &out);

@@ -17,8 +17,8 @@ void detect_reference(const CoreView &a, const Pose &pa, const CoreView &b, cons
   for (int i = 0; i < a.num_vertices; ++i) detail::vertex_a_contacts(ctx, i, all_b, out);
   for (int j = 0; j < b.num_vertices; ++j) detail::vertex_b_contacts(ctx, j, all_a, out);
   for (int eb = 0; eb < b.num_edges; ++eb) {
-    const Vec3 b0 = ctx.frame.b_to_a(scaled_vertex(b, ctx.frame.sb, b.edges[2 * eb]));
-    for (int ea = 0; ea < a.num_edges; ++ea) detail::edge_edge_contact(ctx, ea, eb, b0, out);
+    const detail::MappedEdge mb = detail::map_edge_b(ctx, eb);
+    for (int ea = 0; ea < a.num_edges; ++ea) detail::edge_edge_contact(ctx, ea, mb, out);
   }
   detail::finish_contacts(ctx, out);
 }

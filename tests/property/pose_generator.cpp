@@ -1,8 +1,8 @@
 #include "pose_generator.hpp"
 
 #include <cmath>
-#include <limits>
 
+#include "polydem/bench/pose_pairs.hpp"
 #include "polydem/geometry/voronoi.hpp"
 
 namespace polydem::test {
@@ -35,25 +35,6 @@ std::vector<Body> property_bodies() {
 }
 
 namespace {
-
-Real core_distance(const Body &a, const Pose &pa, const Body &b, const Pose &pb) {
-  contact::GjkCache cache;
-  const auto g = contact::gjk_distance(a.view(), pa, b.view(), pb, std::numeric_limits<Real>::infinity(), cache);
-  return g.intersect ? 0 : g.distance;
-}
-
-/// Moves B along u from pa.x + base so that the core distance equals `target` (bisection).
-Pose place_at_distance(const Body &a, const Pose &pa, const Body &b, Pose pb, const Vec3 &base, const Vec3 &u,
-                       Real target) {
-  Real lo = 0, hi = 2 * (pa.scale * a.shape.bounding_radius + pb.scale * b.shape.bounding_radius) + target;
-  for (int it = 0; it < 48; ++it) {
-    const Real mid = 0.5 * (lo + hi);
-    pb.x = pa.x + base + mid * u;
-    (core_distance(a, pa, b, pb) < target ? lo : hi) = mid;
-  }
-  pb.x = pa.x + base + hi * u;
-  return pb;
-}
 
 /// The rotation taking unit vector `from` onto unit vector `to`.
 Quat rotation_between(const Vec3 &from, const Vec3 &to) {
@@ -116,15 +97,9 @@ PosePair random_pose_pair(const std::vector<Body> &bodies, Rng &rng) {
   Real target = reach * uniform(rng, 0.3, 1.0);
   if (pp.kind == PoseKind::Hairline) target = reach * (1 + uniform(rng, -1e-9, 1e-9));
   if (pp.kind == PoseKind::Apart) target = reach * uniform(rng, 1.0, 3.0);
-  pp.pb = place_at_distance(a, pp.pa, b, pp.pb, base, u, target);
+  const Real extent = pp.pa.scale * a.shape.bounding_radius + pp.pb.scale * b.shape.bounding_radius;
+  pp.pb = bench::place_at_distance(ca, pp.pa, cb, pp.pb, base, u, target, extent);
   return pp;
-}
-
-Pose nudge(const Pose &p, Real size, Rng &rng) {
-  Pose q = p;
-  q.x = p.x + random_in_ball(rng, 1e-3 * size);
-  q.q = normalized(quat_from_axis_angle(random_unit(rng), uniform(rng, 0, 1e-3)) * p.q);
-  return q;
 }
 
 } // namespace polydem::test

@@ -25,7 +25,4 @@ std::vector<Body> property_bodies();
 
 PosePair random_pose_pair(const std::vector<Body> &bodies, Rng &rng);
 
-/// A small random rigid motion of B (as between two time steps).
-contact::Pose nudge(const contact::Pose &p, Real size, Rng &rng);
-
 } // namespace polydem::test

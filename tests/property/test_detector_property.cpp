@@ -1,6 +1,6 @@
 // Fast detector == reference detector on ≥ 100 000 random pose pairs of Voronoi shapes, boxes,
 // tetrahedra, spheres, capsules and plates — generic, near-touching, face-parallel, edge-parallel
-// and apart — each pair also revisited after a small motion with the warm cache.
+// and apart — each pair also revisited after a small and a larger motion with the warm cache.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "polydem/bench/pose_pairs.hpp"
 #include "pose_generator.hpp"
 
 using namespace polydem;
@@ -37,16 +38,17 @@ std::string compare(const Detected &ref, const Detected &fast) {
 TEST(DetectorProperty, FastEqualsReferenceOnRandomPosePairs) {
   const auto bodies = property_bodies();
   Rng rng(20261214);
-  constexpr int kPairs = 50000; // each visited twice: 100 000 comparisons
+  constexpr int kPairs = 34000; // each visited three times: 102 000 comparisons
   std::map<std::string, int> kinds, with_contacts, face_face;
   int failures = 0, compared = 0;
   for (int s = 0; s < kPairs; ++s) {
     const PosePair pp = random_pose_pair(bodies, rng);
     const Body &a = bodies[pp.body_a], &b = bodies[pp.body_b];
-    contact::GjkCache cache;
+    contact::PairCache cache;
     contact::Pose pb = pp.pb;
-    for (int visit = 0; visit < 2; ++visit) {
-      if (visit == 1) pb = nudge(pb, pp.pb.scale * b.shape.bounding_radius, rng);
+    // Visits: fresh cache; a small motion (cached lists still valid); a larger one (often not).
+    for (int visit = 0; visit < 3; ++visit) {
+      if (visit > 0) pb = bench::nudge(pb, pp.pb.scale * b.shape.bounding_radius, visit == 1 ? 1e-3 : 2e-2, rng);
       const Detected ref = detect_ref(a, pp.pa, b, pb), fast = detect_fast(a, pp.pa, b, pb, cache);
       ++compared;
       const std::string diff = compare(ref, fast);

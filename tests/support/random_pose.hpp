@@ -1,21 +1,12 @@
 #pragma once
-// Reproducible random vectors, rotations and poses for property tests (std::mt19937_64, seeded).
+// The tests' random helpers are the benchmarks' (polydem/bench/random.hpp), one implementation.
 
-#include <random>
-
-#include "polydem/core/quat.hpp"
+#include "polydem/bench/random.hpp"
 
 namespace polydem::test {
-
-using Rng = std::mt19937_64;
-
-/// Uniform on [lo, hi).
-Real uniform(Rng &rng, Real lo, Real hi);
-/// Uniform on the unit sphere.
-Vec3 random_unit(Rng &rng);
-/// Uniform random rotation (Shoemake).
-Quat random_rotation(Rng &rng);
-/// Uniform in the ball of the given radius.
-Vec3 random_in_ball(Rng &rng, Real radius);
-
+using bench::random_in_ball;
+using bench::random_rotation;
+using bench::random_unit;
+using bench::Rng;
+using bench::uniform;
 } // namespace polydem::test

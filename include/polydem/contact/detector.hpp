@@ -12,6 +12,8 @@
 // order features are visited. Both detectors are pure (no allocation, no exceptions) and return
 // identical contact sets; the fast one prunes exactly and is warm-started from a per-pair cache.
 
+#include <cstdint>
+
 #include "polydem/contact/feature_contact.hpp"
 #include "polydem/contact/gjk.hpp"
 #include "polydem/contact/pair_frame.hpp"
@@ -23,10 +25,27 @@ namespace polydem::contact {
 void detect_reference(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb,
                       const DetectorOptions &opt, ContactBuffer &out);
 
+/// Per-pair state of the fast detector, kept between time steps (a feature-level Verlet list).
+/// At a reference relative pose it holds either a proof that the pair is apart with some slack,
+/// or the candidate features within r_A + r_B + skin of the other body. Both stay valid while
+/// every point of B has moved, relative to A, less than `slack` since — a bound computed in O(1)
+/// from the relative pose (|Δt| + 2 R_B |vec(Δq)|).
+struct PairCache {
+  static constexpr int kMaxListed = 24; ///< candidates per list; beyond, the pair is not cached
+  enum class State : std::uint8_t { Empty, Apart, Near } state = State::Empty;
+  GjkCache gjk;
+  Quat ref_q{1, 0, 0, 0}; ///< relative pose (B in A's frame) when the state was set
+  Vec3 ref_t{0, 0, 0};
+  Real slack = 0; ///< the state holds while B's points moved less than this (m)
+  std::uint8_t count[6] = {0, 0, 0, 0, 0, 0}; ///< A: vertices, edges, faces; B: same
+  std::uint16_t ids[6][kMaxListed];
+};
+
 /// Same output as detect_reference: exits early when GJK (warm-started from `cache`) proves the
-/// cores farther apart than r_A + r_B, else tests only the features inside the separating slab.
+/// cores farther apart than r_A + r_B, else tests only the features inside the separating slab;
+/// reuses the cached proof or candidate lists while the relative motion allows.
 void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb, const DetectorOptions &opt,
-                 GjkCache &cache, ContactBuffer &out);
+                 PairCache &cache, ContactBuffer &out);
 
 /// The brute-force core intersection test used by detect_reference (cores given in a pair frame).
 bool cores_intersect_reference(const CoreView &a, const CoreView &b, const PairFrame &frame);

@@ -52,6 +52,9 @@ struct DetectorOptions {
   /// Angular tolerance α (rad) of the normal-cone tests on the vertex/edge side of a contact and
   /// of the face–face test: features whose cone misses the contact normal by less than α count.
   Real parallel_tol = 1e-2;
+  /// Skin of the fast detector's per-pair candidate lists, as a fraction of r_A + r_B: larger
+  /// lists that stay valid for longer. Does not change any result.
+  Real candidate_skin = 0.25;
 };
 
 /// Largest number of feature contacts one pair may produce with the detectors' buffers.

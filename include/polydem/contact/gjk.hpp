@@ -30,7 +30,7 @@ struct GjkResult {
 /// GJK on the scaled cores (radii ignored). Stops early, with `gap` >= stop_gap, as soon as a
 /// separating axis proves the cores are at least `stop_gap` apart (pass +inf to converge fully).
 /// Updates `cache` with the final axis and support vertices.
-POLYDEM_HD GjkResult gjk_distance(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb,
-                                  Real stop_gap, GjkCache &cache);
+POLYDEM_HD GjkResult gjk_distance(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb, Real stop_gap,
+                                  GjkCache &cache);
 
 } // namespace polydem::contact

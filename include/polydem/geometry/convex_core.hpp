@@ -8,7 +8,9 @@
 //   Polyhedron                                   (V - E + F = 2)
 // Faces are CSR (face_offsets, face_vertices), vertices counter-clockwise seen from outside.
 // Half-edge k of face f runs from face_vertices[k] to the next vertex of f; face_edges[k] is its
-// edge id. Each edge lists its two faces (-1 for a segment's), each vertex its incident edges.
+// edge id. Each edge lists its two faces (-1 for a segment's): edge_faces[e][0] traverses the
+// edge from first to second, edge_faces[e][1] from second to first. Each vertex lists its
+// incident edges in ascending id. Edges are sorted by (first, second).
 
 #include <array>
 #include <string>

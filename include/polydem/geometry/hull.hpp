@@ -11,7 +11,11 @@
 namespace polydem::geometry {
 
 struct HullOptions {
-  /// Points closer than rel_tol * extent to a lower-dimensional affine hull are treated as on it.
+  /// Points closer than rel_tol * extent to a lower-dimensional affine hull are treated as on it
+  /// (extent: the largest distance from the centroid). The same tolerance welds near-duplicate
+  /// points, merges near-coplanar hull faces and drops vertices within it of a hull edge. A set
+  /// whose extent is below rel_tol times its distance from the origin is a Point; nothing is
+  /// resolved below 64 ulps of the coordinates' magnitude.
   Real rel_tol = 1e-10;
 };
 

@@ -1,9 +1,9 @@
-#include "random_pose.hpp"
+#include "polydem/bench/random.hpp"
 
 #include <cmath>
 #include <numbers>
 
-namespace polydem::test {
+namespace polydem::bench {
 
 Real uniform(Rng &rng, Real lo, Real hi) { return std::uniform_real_distribution<Real>(lo, hi)(rng); }
 
@@ -24,4 +24,4 @@ Vec3 random_in_ball(Rng &rng, Real radius) {
   return (radius * std::cbrt(uniform(rng, 0, 1))) * random_unit(rng);
 }
 
-} // namespace polydem::test
+} // namespace polydem::bench

@@ -1,0 +1,33 @@
+# Command-line tests (label cli): cli_test.sh runs the built polydem on small inputs it writes
+# into a scratch directory and checks exit codes, stderr and the --json output with Debian's
+# /usr/bin/python3 (installed by tools/install-deps.sh).
+find_program(POLYDEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+
+set(cli_cases
+    version
+    help
+    no_subcommand
+    unknown_option
+    shape_unit_cube
+    shape_unit_cube_table
+    shape_dilated_cube
+    shape_sphere
+    shape_capsule
+    shape_plate
+    shape_bad_line
+    shape_malformed_lines
+    shape_missing_file
+    shape_empty_file
+    shape_negative_radius
+    shape_nan_radius
+    shape_bad_density
+    voronoi_json
+    voronoi_table
+    voronoi_bad_count
+    bench_needs_subcommand
+    bench_bad_pairs)
+
+foreach(case IN LISTS cli_cases)
+  add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:polydem> ${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 120 ENVIRONMENT "PYTHON=${POLYDEM_PYTHON}")
+endforeach()
