@@ -8,6 +8,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+# Link-time optimisation in optimised builds: the narrow phase's small routines inline across
+# files (measured: touching pairs 1.05 -> 0.84 µs, docs/performance.md). FP semantics unchanged.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT POLYDEM_IPO OUTPUT ipo_message LANGUAGES CXX)
+if(POLYDEM_IPO AND CMAKE_BUILD_TYPE MATCHES "Release|RelWithDebInfo")
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/tools/cmake)
 
 option(POLYDEM_WITH_CUDA "Offload the narrow phase to CUDA (not used yet)" OFF)

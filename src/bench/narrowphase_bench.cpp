@@ -31,11 +31,12 @@ NarrowphaseWorkload::NarrowphaseWorkload(const NarrowphaseBenchOptions &opt, Pai
   for (const auto &t : geometry::voronoi_shapes(vo)) {
     cores_.push_back(std::make_unique<contact::PackedCore>(t.core, t.radius));
     bound.push_back(t.bounding_radius);
+    views_.push_back(cores_.back()->view());
   }
   Rng rng(opt.seed * 7919 + static_cast<std::uint64_t>(category));
   while (static_cast<int>(pairs_.size()) < opt.pairs) {
     Pair p{static_cast<int>(uniform(rng, 0, kShapes)), static_cast<int>(uniform(rng, 0, kShapes)), {}, {}, {}};
-    const contact::CoreView a = cores_[p.a]->view(), b = cores_[p.b]->view();
+    const contact::CoreView &a = views_[p.a], &b = views_[p.b];
     p.pa = {random_in_ball(rng, 1), random_rotation(rng), 1};
     contact::Pose pb{{0, 0, 0}, random_rotation(rng), 1};
     const Real reach = a.radius + b.radius, extent = bound[p.a] + bound[p.b];
@@ -53,8 +54,8 @@ NarrowphaseWorkload::~NarrowphaseWorkload() = default;
 
 double NarrowphaseWorkload::mean_vertices() const {
   double n = 0;
-  for (const auto &c : cores_) n += c->view().num_vertices;
-  return n / static_cast<double>(cores_.size());
+  for (const auto &v : views_) n += v.num_vertices;
+  return n / static_cast<double>(views_.size());
 }
 
 long NarrowphaseWorkload::step_reference(int visit) {
@@ -62,7 +63,7 @@ long NarrowphaseWorkload::step_reference(int visit) {
   const contact::DetectorOptions opt;
   for (const Pair &p : pairs_) {
     contact::ContactBuffer out{buffer_.data(), contact::kMaxPairContacts};
-    contact::detect_reference(cores_[p.a]->view(), p.pa, cores_[p.b]->view(), p.pb[visit], opt, out);
+    contact::detect_reference(views_[p.a], p.pa, views_[p.b], p.pb[visit], opt, out);
     found += out.count;
   }
   return found;
@@ -73,7 +74,7 @@ long NarrowphaseWorkload::step_fast(int visit) {
   const contact::DetectorOptions opt;
   for (Pair &p : pairs_) {
     contact::ContactBuffer out{buffer_.data(), contact::kMaxPairContacts};
-    contact::detect_fast(cores_[p.a]->view(), p.pa, cores_[p.b]->view(), p.pb[visit], opt, p.cache, out);
+    contact::detect_fast(views_[p.a], p.pa, views_[p.b], p.pb[visit], opt, p.cache, out);
     found += out.count;
   }
   return found;

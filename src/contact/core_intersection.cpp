@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "polydem/contact/distance_kernels.hpp"
 #include "pair_contacts.hpp"
 
 namespace polydem::contact {
@@ -42,34 +43,6 @@ template <class Map> bool penetrates(const CoreView &e, Real se, const CoreView 
       if (segment_through_face(c, sc, f, p0, p1)) return true;
   }
   return false;
-}
-
-/// Closest distance of two segments (a point is a segment of length 0), clamped.
-Real segment_distance(const Vec3 &p0, const Vec3 &p1, const Vec3 &q0, const Vec3 &q1) {
-  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const Real a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, r);
-  Real s = 0, t = 0;
-  if (a <= 0 && e <= 0) return norm(r);
-  if (a <= 0) {
-    t = std::clamp(f / e, Real(0), Real(1));
-  } else {
-    const Real c = dot(d1, r);
-    if (e <= 0) {
-      s = std::clamp(-c / a, Real(0), Real(1));
-    } else {
-      const Real b = dot(d1, d2), denom = a * e - b * b;
-      s = denom > 0 ? std::clamp((b * f - c * e) / denom, Real(0), Real(1)) : 0;
-      t = (b * s + f) / e;
-      if (t < 0) {
-        t = 0;
-        s = std::clamp(-c / a, Real(0), Real(1));
-      } else if (t > 1) {
-        t = 1;
-        s = std::clamp((b - c) / a, Real(0), Real(1));
-      }
-    }
-  }
-  return norm((p0 + s * d1) - (q0 + t * d2));
 }
 
 Vec3 last_vertex(const CoreView &c, Real s) { return scaled_vertex(c, s, c.num_vertices - 1); }

@@ -3,15 +3,16 @@
 //   p ∈ A within ρ of B  ⇒  n·p > min_B n·x − ρ,   q ∈ B within ρ of A  ⇒  n·q < max_A n·x + ρ
 // (|n| = 1), with a small relative margin for rounding. Only features with a vertex inside the
 // slab are tested, with the very routines of the reference, so the contact sets are identical.
-// The candidates are taken with ρ = reach + skin and cached with the relative pose: while every
-// point of B has moved by less than the skin relative to A, a feature within reach now was
-// within reach + skin then, so the lists still hold every feature that can touch (and while the
-// cores cannot have met: the slack is also capped by the core distance lower bound).
+// The candidates are taken with ρ = reach + skin, narrowed to the feature pairs closer than ρ
+// (pair_lists.hpp) and cached with the relative pose: while every point of B has moved by less
+// than the skin relative to A, a pair within reach now was within reach + skin then, so the lists
+// still hold every pair that can touch (and the cores cannot have met: the slack is also capped
+// by the core distance lower bound).
 
 #include <algorithm>
 #include <limits>
 
-#include "pair_contacts.hpp"
+#include "pair_lists.hpp"
 
 namespace polydem::contact {
 
@@ -63,28 +64,6 @@ void run_tests(const detail::PairContext &ctx, const detail::FeatureList &la, co
   detail::finish_contacts(ctx, out);
 }
 
-/// Stores the candidate lists in the cache; false when one does not fit.
-bool store(const Candidates &ca, const Candidates &cb, PairCache &cache) {
-  const int *lists[6] = {ca.vertices, ca.edges, ca.faces, cb.vertices, cb.edges, cb.faces};
-  const int counts[6] = {ca.nv, ca.ne, ca.nf, cb.nv, cb.ne, cb.nf};
-  for (int l = 0; l < 6; ++l)
-    if (counts[l] > PairCache::kMaxListed) return false;
-  for (int l = 0; l < 6; ++l) {
-    cache.count[l] = static_cast<std::uint8_t>(counts[l]);
-    for (int k = 0; k < counts[l]; ++k) cache.ids[l][k] = static_cast<std::uint16_t>(lists[l][k]);
-  }
-  return true;
-}
-
-void run_cached(const detail::PairContext &ctx, const PairCache &cache, ContactBuffer &out) {
-  int ids[6][PairCache::kMaxListed];
-  for (int l = 0; l < 6; ++l)
-    for (int k = 0; k < cache.count[l]; ++k) ids[l][k] = cache.ids[l][k];
-  const detail::FeatureList la{ids[0], cache.count[0], ids[1], cache.count[1], ids[2], cache.count[2]};
-  const detail::FeatureList lb{ids[3], cache.count[3], ids[4], cache.count[4], ids[5], cache.count[5]};
-  run_tests(ctx, la, lb, out);
-}
-
 } // namespace
 
 void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb, const DetectorOptions &opt,
@@ -96,10 +75,10 @@ void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pos
   const Real size = fr.sa * a.core_radius + fr.sb * b.core_radius;
   const Real margin = kPruneRel * (ctx.reach + size);
   if (cache.state != PairCache::State::Empty && motion_bound(cache, fr, fr.sb * b.core_radius) < cache.slack) {
-    if (cache.state == PairCache::State::Near) run_cached(ctx, cache, out);
+    if (cache.state == PairCache::State::Near) detail::run_pair_lists(ctx, cache, out);
     return;
   }
-  const Real skin = opt.candidate_skin * ctx.reach;
+  const Real skin = opt.candidate_skin() * ctx.reach;
   const Real rho = ctx.reach + skin;
   cache.state = PairCache::State::Empty;
   const GjkResult g = gjk_distance(a, pa, b, pb, rho + skin + margin, cache.gjk);
@@ -125,11 +104,13 @@ void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pos
   Candidates ca, cb;
   select(a, height_a, min_b - rho - margin, +1, ca);
   select(b, height_b, max_a + rho + margin, -1, cb);
-  if (store(ca, cb, cache)) {
+  if (detail::build_pair_lists(ctx, ca.list(), cb.list(), rho + margin, cache)) {
     cache.state = PairCache::State::Near;
     cache.slack = std::min(skin, g.gap) - 2 * margin;
+    detail::run_pair_lists(ctx, cache, out);
+  } else {
+    run_tests(ctx, ca.list(), cb.list(), out);
   }
-  run_tests(ctx, ca.list(), cb.list(), out);
 }
 
 } // namespace polydem::contact

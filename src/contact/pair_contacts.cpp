@@ -63,36 +63,40 @@ void accept_vertex_b(const PairContext &ctx, int j, const Vec3 &p_a, FeatureKind
 PairContext make_context(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb,
                          const DetectorOptions &opt) {
   const Real ra = a.radius * pa.scale, rb = b.radius * pb.scale;
-  return {a, b, pa, pb, make_pair_frame(pa, pb), ra, rb, ra + rb, std::sin(opt.parallel_tol),
-          std::cos(opt.parallel_tol)};
+  return {a, b, pa, pb, make_pair_frame(pa, pb), ra, rb, ra + rb, opt.sin_tol(), opt.cos_tol()};
+}
+
+void vertex_a_feature(const PairContext &ctx, int i, const Vec3 &p_a, const Vec3 &p_b, FeatureKind kind, int id,
+                      ContactBuffer &out) {
+  PointProjection pr;
+  const Real sb = ctx.frame.sb;
+  const bool owned = kind == FeatureKind::Face   ? face_owns_point(ctx.b, sb, id, p_b, pr)
+                     : kind == FeatureKind::Edge ? edge_owns_point(ctx.b, sb, id, p_b, pr)
+                                                 : vertex_owns_point(ctx.b, sb, id, p_b, pr);
+  if (owned) accept_vertex_a(ctx, i, p_a, p_b, kind, id, pr, out);
+}
+
+void vertex_b_feature(const PairContext &ctx, int j, const Vec3 &p_a, FeatureKind kind, int id, ContactBuffer &out) {
+  PointProjection pr;
+  const Real sa = ctx.frame.sa;
+  const bool owned = kind == FeatureKind::Face ? face_owns_point(ctx.a, sa, id, p_a, pr)
+                                               : edge_owns_point(ctx.a, sa, id, p_a, pr);
+  if (owned) accept_vertex_b(ctx, j, p_a, kind, id, pr, out);
 }
 
 void vertex_a_contacts(const PairContext &ctx, int i, const FeatureList &bf, ContactBuffer &out) {
   const Vec3 p_a = scaled_vertex(ctx.a, ctx.frame.sa, i);
   const Vec3 p_b = ctx.frame.a_to_b(p_a);
-  const Real sb = ctx.frame.sb;
-  PointProjection pr;
-  for (int k = 0; k < bf.num_faces; ++k)
-    if (face_owns_point(ctx.b, sb, bf.faces[k], p_b, pr))
-      accept_vertex_a(ctx, i, p_a, p_b, FeatureKind::Face, bf.faces[k], pr, out);
-  for (int k = 0; k < bf.num_edges; ++k)
-    if (edge_owns_point(ctx.b, sb, bf.edges[k], p_b, pr))
-      accept_vertex_a(ctx, i, p_a, p_b, FeatureKind::Edge, bf.edges[k], pr, out);
+  for (int k = 0; k < bf.num_faces; ++k) vertex_a_feature(ctx, i, p_a, p_b, FeatureKind::Face, bf.faces[k], out);
+  for (int k = 0; k < bf.num_edges; ++k) vertex_a_feature(ctx, i, p_a, p_b, FeatureKind::Edge, bf.edges[k], out);
   for (int k = 0; k < bf.num_vertices; ++k)
-    if (vertex_owns_point(ctx.b, sb, bf.vertices[k], p_b, pr))
-      accept_vertex_a(ctx, i, p_a, p_b, FeatureKind::Vertex, bf.vertices[k], pr, out);
+    vertex_a_feature(ctx, i, p_a, p_b, FeatureKind::Vertex, bf.vertices[k], out);
 }
 
 void vertex_b_contacts(const PairContext &ctx, int j, const FeatureList &af, ContactBuffer &out) {
   const Vec3 p_a = ctx.frame.b_to_a(scaled_vertex(ctx.b, ctx.frame.sb, j));
-  const Real sa = ctx.frame.sa;
-  PointProjection pr;
-  for (int k = 0; k < af.num_faces; ++k)
-    if (face_owns_point(ctx.a, sa, af.faces[k], p_a, pr))
-      accept_vertex_b(ctx, j, p_a, FeatureKind::Face, af.faces[k], pr, out);
-  for (int k = 0; k < af.num_edges; ++k)
-    if (edge_owns_point(ctx.a, sa, af.edges[k], p_a, pr))
-      accept_vertex_b(ctx, j, p_a, FeatureKind::Edge, af.edges[k], pr, out);
+  for (int k = 0; k < af.num_faces; ++k) vertex_b_feature(ctx, j, p_a, FeatureKind::Face, af.faces[k], out);
+  for (int k = 0; k < af.num_edges; ++k) vertex_b_feature(ctx, j, p_a, FeatureKind::Edge, af.edges[k], out);
 }
 
 MappedEdge map_edge_b(const PairContext &ctx, int eb) {

@@ -31,6 +31,11 @@ struct PairContext {
 PairContext make_context(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb,
                          const DetectorOptions &opt);
 
+/// Vertex i of A, at p_a in A's frame and p_b in B's, against one feature of B.
+void vertex_a_feature(const PairContext &ctx, int i, const Vec3 &p_a, const Vec3 &p_b, FeatureKind kind, int id,
+                      ContactBuffer &out);
+/// Vertex j of B, at p_a in A's frame, against one edge or face of A.
+void vertex_b_feature(const PairContext &ctx, int j, const Vec3 &p_a, FeatureKind kind, int id, ContactBuffer &out);
 /// Vertex i of A against B's candidate faces, edges and vertices.
 void vertex_a_contacts(const PairContext &ctx, int i, const FeatureList &b_features, ContactBuffer &out);
 /// Vertex j of B against A's candidate faces and edges.

@@ -52,6 +52,7 @@ private:
     contact::PairCache cache;
   };
   std::vector<std::unique_ptr<contact::PackedCore>> cores_;
+  std::vector<contact::CoreView> views_;
   std::vector<Pair> pairs_;
   int visits_ = 0;
   std::vector<contact::FeatureContact> buffer_;

@@ -27,18 +27,18 @@ void detect_reference(const CoreView &a, const Pose &pa, const CoreView &b, cons
 
 /// Per-pair state of the fast detector, kept between time steps (a feature-level Verlet list).
 /// At a reference relative pose it holds either a proof that the pair is apart with some slack,
-/// or the candidate features within r_A + r_B + skin of the other body. Both stay valid while
-/// every point of B has moved, relative to A, less than `slack` since — a bound computed in O(1)
-/// from the relative pose (|Δt| + 2 R_B |vec(Δq)|).
+/// or the feature pairs closer than r_A + r_B + skin (vertex of A – feature of B, vertex of B –
+/// edge/face of A, edge–edge). Both stay valid while every point of B has moved, relative to A,
+/// less than `slack` since — a bound computed in O(1) from the relative pose (|Δt| + 2 R_B |vec(Δq)|).
 struct PairCache {
-  static constexpr int kMaxListed = 24; ///< candidates per list; beyond, the pair is not cached
+  static constexpr int kMaxPairs = 48; ///< per list; beyond, the pair is not cached
   enum class State : std::uint8_t { Empty, Apart, Near } state = State::Empty;
   GjkCache gjk;
   Quat ref_q{1, 0, 0, 0}; ///< relative pose (B in A's frame) when the state was set
   Vec3 ref_t{0, 0, 0};
-  Real slack = 0; ///< the state holds while B's points moved less than this (m)
-  std::uint8_t count[6] = {0, 0, 0, 0, 0, 0}; ///< A: vertices, edges, faces; B: same
-  std::uint16_t ids[6][kMaxListed];
+  Real slack = 0;                       ///< the state holds while B's points moved less than this (m)
+  std::uint8_t count[3] = {0, 0, 0};    ///< vertex-of-A pairs, vertex-of-B pairs, edge pairs
+  std::uint32_t pairs[3][kMaxPairs];    ///< packed (first id, second kind, second id)
 };
 
 /// Same output as detect_reference: exits early when GJK (warm-started from `cache`) proves the

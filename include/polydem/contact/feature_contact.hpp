@@ -48,13 +48,22 @@ struct ContactBuffer {
   DetectStatus status = DetectStatus::Ok;
 };
 
-struct DetectorOptions {
-  /// Angular tolerance α (rad) of the normal-cone tests on the vertex/edge side of a contact and
-  /// of the face–face test: features whose cone misses the contact normal by less than α count.
-  Real parallel_tol = 1e-2;
-  /// Skin of the fast detector's per-pair candidate lists, as a fraction of r_A + r_B: larger
-  /// lists that stay valid for longer. Does not change any result.
-  Real candidate_skin = 0.25;
+/// The detectors' settings; the sine and cosine of the tolerance are computed once, here.
+class DetectorOptions {
+public:
+  /// parallel_tol: angular tolerance α (rad, in [0, π/4]) of the normal-cone tests on the
+  /// vertex/edge side of a contact and of the face–face test: features whose cone misses the
+  /// contact normal by less than α count. candidate_skin: skin of the fast detector's per-pair
+  /// feature lists as a fraction of r_A + r_B (≥ 0): longer-lived lists, no change in results.
+  explicit DetectorOptions(Real parallel_tol = 1e-2, Real candidate_skin = 0.25);
+
+  Real parallel_tol() const { return parallel_tol_; }
+  Real candidate_skin() const { return candidate_skin_; }
+  Real sin_tol() const { return sin_tol_; }
+  Real cos_tol() const { return cos_tol_; }
+
+private:
+  Real parallel_tol_, candidate_skin_, sin_tol_, cos_tol_;
 };
 
 /// Largest number of feature contacts one pair may produce with the detectors' buffers.

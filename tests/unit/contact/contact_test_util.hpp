@@ -27,7 +27,7 @@ struct Detected {
 };
 
 inline Detected detect_ref(const Body &a, const contact::Pose &pa, const Body &b, const contact::Pose &pb,
-                           contact::DetectorOptions opt = {}) {
+                           contact::DetectorOptions opt = contact::DetectorOptions()) {
   std::vector<contact::FeatureContact> buf(contact::kMaxPairContacts);
   contact::ContactBuffer out{buf.data(), contact::kMaxPairContacts};
   contact::detect_reference(a.view(), pa, b.view(), pb, opt, out);
@@ -36,7 +36,7 @@ inline Detected detect_ref(const Body &a, const contact::Pose &pa, const Body &b
 }
 
 inline Detected detect_fast(const Body &a, const contact::Pose &pa, const Body &b, const contact::Pose &pb,
-                            contact::PairCache &cache, contact::DetectorOptions opt = {}) {
+                            contact::PairCache &cache, contact::DetectorOptions opt = contact::DetectorOptions()) {
   std::vector<contact::FeatureContact> buf(contact::kMaxPairContacts);
   contact::ContactBuffer out{buf.data(), contact::kMaxPairContacts};
   contact::detect_fast(a.view(), pa, b.view(), pb, opt, cache, out);

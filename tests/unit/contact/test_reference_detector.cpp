@@ -95,8 +95,7 @@ TEST(ReferenceDetector, SlightlyTiltedBoxKeepsItsFaceContactWithinTolerance) {
   const auto d = detect_ref(box, at({0.3, 0.2, 1.08}, tilt), box, at({0, 0, 0}));
   ASSERT_EQ(d.contacts.size(), 4u);
   for (const auto &c : d.contacts) EXPECT_TRUE(c.face_face);
-  DetectorOptions exact;
-  exact.parallel_tol = 0;
+  const DetectorOptions exact(0.0);
   const auto e = detect_ref(box, at({0.3, 0.2, 1.08}, tilt), box, at({0, 0, 0}), exact);
   EXPECT_LT(e.contacts.size(), 4u); // without tolerance only the lowest features touch
 }

@@ -1,0 +1,26 @@
+#pragma once
+// Internal to the contact module: the fast detector's cached feature-pair lists. Built from the
+// slab candidates by keeping only the pairs whose clamped distance is below ρ = reach + skin
+// (a feature pair that touches later, after a relative motion D < skin, was closer than
+// reach + D < ρ when the lists were built); run with the reference's single-pair routines.
+
+#include "pair_contacts.hpp"
+
+namespace polydem::contact::detail {
+
+inline std::uint32_t pack_pair(int first, FeatureKind kind, int second) {
+  return (static_cast<std::uint32_t>(first) << 11) | (static_cast<std::uint32_t>(kind) << 9) |
+         static_cast<std::uint32_t>(second);
+}
+inline int pair_first(std::uint32_t p) { return static_cast<int>(p >> 11); }
+inline FeatureKind pair_kind(std::uint32_t p) { return static_cast<FeatureKind>((p >> 9) & 3u); }
+inline int pair_second(std::uint32_t p) { return static_cast<int>(p & 511u); }
+
+/// Fills cache.pairs/count from the candidates; false when a list overflows (then nothing cached).
+bool build_pair_lists(const PairContext &ctx, const FeatureList &ca, const FeatureList &cb, Real threshold,
+                      PairCache &cache);
+
+/// Tests every cached pair and finishes the contact set.
+void run_pair_lists(const PairContext &ctx, const PairCache &cache, ContactBuffer &out);
+
+} // namespace polydem::contact::detail
