@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# Installs exactly the Debian 12 packages polydem needs to build, test and post-process.
+# Installs exactly the Debian 12 packages polydem needs to build and test (git: the version hash
+# in the banner; python3: the command-line tests' JSON checks).
 # Idempotent, non-interactive; run as root. Skips apt entirely when everything is present.
 set -euo pipefail
 packages=(
-  build-essential cmake git pkg-config
+  build-essential cmake git
   openmpi-bin libopenmpi-dev libhdf5-openmpi-dev
-  libeigen3-dev libmetis-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libeigen3-dev libmetis-dev libgtest-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev libqhull-dev voro++-dev
   libfmt-dev librandom123-dev
-  python3 python3-h5py python3-numpy python3-matplotlib
+  python3
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -100,10 +100,14 @@ NarrowphaseBenchResult run_narrowphase_bench(const NarrowphaseBenchOptions &opt)
   double contacts = 0, ref_contacts = 0;
   NarrowphaseWorkload apart(opt, PairCategory::Apart), touching(opt, PairCategory::Touching);
   r.vertices = apart.mean_vertices();
-  r.reference_apart_ns = time_steps(apart, [&](int v) { return apart.step_reference(v); }, contacts);
-  r.fast_apart_ns = time_steps(apart, [&](int v) { return apart.step_fast(v); }, contacts);
-  r.reference_touching_ns = time_steps(touching, [&](int v) { return touching.step_reference(v); }, ref_contacts);
-  r.fast_touching_ns = time_steps(touching, [&](int v) { return touching.step_fast(v); }, contacts);
+  r.reference_apart_ns = time_steps(
+      apart, [&](int v) { return apart.step_reference(v); }, contacts);
+  r.fast_apart_ns = time_steps(
+      apart, [&](int v) { return apart.step_fast(v); }, contacts);
+  r.reference_touching_ns = time_steps(
+      touching, [&](int v) { return touching.step_reference(v); }, ref_contacts);
+  r.fast_touching_ns = time_steps(
+      touching, [&](int v) { return touching.step_fast(v); }, contacts);
   POLYDEM_VERIFY(contacts == ref_contacts, "narrowphase bench: fast and reference detectors disagree");
   r.contacts_per_touching_pair = contacts;
   return r;

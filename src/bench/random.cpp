@@ -20,8 +20,6 @@ Quat random_rotation(Rng &rng) {
   return {a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3)};
 }
 
-Vec3 random_in_ball(Rng &rng, Real radius) {
-  return (radius * std::cbrt(uniform(rng, 0, 1))) * random_unit(rng);
-}
+Vec3 random_in_ball(Rng &rng, Real radius) { return (radius * std::cbrt(uniform(rng, 0, 1))) * random_unit(rng); }
 
 } // namespace polydem::bench

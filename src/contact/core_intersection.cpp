@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "polydem/contact/distance_kernels.hpp"
 #include "pair_contacts.hpp"
+#include "polydem/contact/distance_kernels.hpp"
 
 namespace polydem::contact {
 

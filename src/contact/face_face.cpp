@@ -17,9 +17,12 @@ bool vertex_on_face(const CoreView &c, int v, int f) {
 
 bool feature_on_face(const CoreView &c, FeatureKind kind, int id, int f) {
   switch (kind) {
-  case FeatureKind::Vertex: return vertex_on_face(c, id, f);
-  case FeatureKind::Edge: return c.edge_faces[2 * id] == f || c.edge_faces[2 * id + 1] == f;
-  case FeatureKind::Face: return id == f;
+  case FeatureKind::Vertex:
+    return vertex_on_face(c, id, f);
+  case FeatureKind::Edge:
+    return c.edge_faces[2 * id] == f || c.edge_faces[2 * id + 1] == f;
+  case FeatureKind::Face:
+    return id == f;
   }
   return false;
 }
@@ -55,14 +58,14 @@ void group_face_face(const PairContext &ctx, ContactBuffer &out) {
     const FeatureContact &c0 = out.contacts[seed];
     faces_of_feature(ctx.a, c0.kind_a, c0.id_a, [&](int fa) {
       faces_of_feature(ctx.b, c0.kind_b, c0.id_b, [&](int fb) {
-      const Real c = dot(ctx.a.face_normals[fa], ctx.frame.dir_b_to_a(ctx.b.face_normals[fb]));
-      if (!(c <= -ctx.cos_tol)) return;
-      const int n = count_on(out, ctx, fa, fb);
-      if (n > best || (n == best && (fa < best_fa || (fa == best_fa && fb < best_fb)))) {
-        best = n;
-        best_fa = fa;
-        best_fb = fb;
-      }
+        const Real c = dot(ctx.a.face_normals[fa], ctx.frame.dir_b_to_a(ctx.b.face_normals[fb]));
+        if (!(c <= -ctx.cos_tol)) return;
+        const int n = count_on(out, ctx, fa, fb);
+        if (n > best || (n == best && (fa < best_fa || (fa == best_fa && fb < best_fb)))) {
+          best = n;
+          best_fa = fa;
+          best_fb = fb;
+        }
       });
     });
   }

@@ -8,8 +8,8 @@ namespace polydem::contact::detail {
 
 namespace {
 
-void append(const PairContext &ctx, FeatureKind ka, int ia, FeatureKind kb, int ib, ContactType type,
-            const Vec3 &p_a, const Vec3 &q_b, const Vec3 &n, Real dist, ContactBuffer &out) {
+void append(const PairContext &ctx, FeatureKind ka, int ia, FeatureKind kb, int ib, ContactType type, const Vec3 &p_a,
+            const Vec3 &q_b, const Vec3 &n, Real dist, ContactBuffer &out) {
   if (out.count >= out.capacity) {
     out.status = DetectStatus::Overflow;
     return;
@@ -33,9 +33,12 @@ void append(const PairContext &ctx, FeatureKind ka, int ia, FeatureKind kb, int 
 
 ContactType type_with_vertex(FeatureKind other) {
   switch (other) {
-  case FeatureKind::Vertex: return ContactType::VertexVertex;
-  case FeatureKind::Edge: return ContactType::VertexEdge;
-  case FeatureKind::Face: return ContactType::VertexFace;
+  case FeatureKind::Vertex:
+    return ContactType::VertexVertex;
+  case FeatureKind::Edge:
+    return ContactType::VertexEdge;
+  case FeatureKind::Face:
+    return ContactType::VertexFace;
   }
   return ContactType::VertexVertex;
 }
@@ -50,8 +53,8 @@ void accept_vertex_a(const PairContext &ctx, int i, const Vec3 &p_a, const Vec3 
 }
 
 /// B's vertex at p_a (A frame) owned by A's feature with projection pr (A frame).
-void accept_vertex_b(const PairContext &ctx, int j, const Vec3 &p_a, FeatureKind ka, int ia,
-                     const PointProjection &pr, ContactBuffer &out) {
+void accept_vertex_b(const PairContext &ctx, int j, const Vec3 &p_a, FeatureKind ka, int ia, const PointProjection &pr,
+                     ContactBuffer &out) {
   if (!(pr.dist > 0 && pr.dist < ctx.reach)) return;
   const Vec3 n = (p_a - pr.q) / pr.dist;
   if (!vertex_cone_accepts(ctx.b, j, ctx.frame.dir_a_to_b(-n), ctx.sin_tol)) return;
@@ -79,8 +82,8 @@ void vertex_a_feature(const PairContext &ctx, int i, const Vec3 &p_a, const Vec3
 void vertex_b_feature(const PairContext &ctx, int j, const Vec3 &p_a, FeatureKind kind, int id, ContactBuffer &out) {
   PointProjection pr;
   const Real sa = ctx.frame.sa;
-  const bool owned = kind == FeatureKind::Face ? face_owns_point(ctx.a, sa, id, p_a, pr)
-                                               : edge_owns_point(ctx.a, sa, id, p_a, pr);
+  const bool owned =
+      kind == FeatureKind::Face ? face_owns_point(ctx.a, sa, id, p_a, pr) : edge_owns_point(ctx.a, sa, id, p_a, pr);
   if (owned) accept_vertex_b(ctx, j, p_a, kind, id, pr, out);
 }
 
@@ -107,8 +110,8 @@ MappedEdge map_edge_b(const PairContext &ctx, int eb) {
 void edge_edge_contact(const PairContext &ctx, int ea, const MappedEdge &mb, ContactBuffer &out) {
   const Vec3 a0 = scaled_vertex(ctx.a, ctx.frame.sa, ctx.a.edges[2 * ea]);
   EdgeEdgeProjection pr;
-  if (!edge_edge_interior(a0, ctx.a.edge_dirs[ea], ctx.frame.sa * ctx.a.edge_lengths[ea], mb.start, mb.dir,
-                          mb.length, pr))
+  if (!edge_edge_interior(a0, ctx.a.edge_dirs[ea], ctx.frame.sa * ctx.a.edge_lengths[ea], mb.start, mb.dir, mb.length,
+                          pr))
     return;
   const int eb = mb.id;
   if (!(pr.dist > 0 && pr.dist < ctx.reach)) return;
@@ -129,8 +132,8 @@ const int *iota_ids() {
 
 void finish_contacts(const PairContext &ctx, ContactBuffer &out) {
   const auto key = [](const FeatureContact &c) {
-    return std::array<int, 5>{static_cast<int>(c.type), static_cast<int>(c.kind_a), c.id_a,
-                              static_cast<int>(c.kind_b), c.id_b};
+    return std::array<int, 5>{static_cast<int>(c.type), static_cast<int>(c.kind_a), c.id_a, static_cast<int>(c.kind_b),
+                              c.id_b};
   };
   std::sort(out.contacts, out.contacts + out.count,
             [&](const FeatureContact &x, const FeatureContact &y) { return key(x) < key(y); });

@@ -50,7 +50,8 @@ bool build_pair_lists(const PairContext &ctx, const FeatureList &ca, const Featu
     face_distance_pairs(cb, p_b, ctx.b, sb, i, threshold, va);
     edge_distance_pairs(ctx, cb, p_b, ctx.b, sb, i, threshold, va);
     for (int m = 0; m < cb.num_vertices; ++m)
-      if (norm(p_b - scaled_vertex(ctx.b, sb, cb.vertices[m])) < threshold) va.add(i, FeatureKind::Vertex, cb.vertices[m]);
+      if (norm(p_b - scaled_vertex(ctx.b, sb, cb.vertices[m])) < threshold)
+        va.add(i, FeatureKind::Vertex, cb.vertices[m]);
   }
   for (int k = 0; k < cb.num_vertices; ++k) {
     const int j = cb.vertices[k];
@@ -63,8 +64,8 @@ bool build_pair_lists(const PairContext &ctx, const FeatureList &ca, const Featu
     const Vec3 b0 = vertex_b_in_a(ctx, ctx.b.edges[2 * eb]), b1 = vertex_b_in_a(ctx, ctx.b.edges[2 * eb + 1]);
     for (int ka = 0; ka < ca.num_edges; ++ka) {
       const int ea = ca.edges[ka];
-      if (segment_distance(scaled_vertex(ctx.a, sa, ctx.a.edges[2 * ea]), scaled_vertex(ctx.a, sa, ctx.a.edges[2 * ea + 1]),
-                           b0, b1) < threshold)
+      if (segment_distance(scaled_vertex(ctx.a, sa, ctx.a.edges[2 * ea]),
+                           scaled_vertex(ctx.a, sa, ctx.a.edges[2 * ea + 1]), b0, b1) < threshold)
         ee.add(eb, FeatureKind::Edge, ea);
     }
   }

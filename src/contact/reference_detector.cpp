@@ -2,8 +2,8 @@
 
 namespace polydem::contact {
 
-void detect_reference(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb,
-                      const DetectorOptions &opt, ContactBuffer &out) {
+void detect_reference(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb, const DetectorOptions &opt,
+                      ContactBuffer &out) {
   out.count = 0;
   out.status = DetectStatus::Ok;
   const detail::PairContext ctx = detail::make_context(a, pa, b, pb, opt);

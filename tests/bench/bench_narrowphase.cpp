@@ -26,7 +26,8 @@ template <bool Fast> void run(benchmark::State &state, PairCategory category) {
   state.counters["ns_per_pair"] =
       benchmark::Counter(static_cast<double>(state.iterations() * w.pairs()),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
-  state.counters["contacts_per_pair"] = static_cast<double>(contacts) / static_cast<double>(state.iterations() * w.pairs());
+  state.counters["contacts_per_pair"] =
+      static_cast<double>(contacts) / static_cast<double>(state.iterations() * w.pairs());
   state.counters["vertices"] = w.mean_vertices();
 }
 

@@ -25,7 +25,8 @@ set(cli_cases
     voronoi_table
     voronoi_bad_count
     bench_needs_subcommand
-    bench_bad_pairs)
+    bench_bad_pairs
+    bench_json)
 
 foreach(case IN LISTS cli_cases)
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:polydem> ${case})

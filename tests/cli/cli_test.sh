@@ -231,6 +231,16 @@ case_bench_bad_pairs() {
   expect_error "--revisits" bench narrowphase --revisits 0
 }
 
+case_bench_json() {
+  expect_ok bench narrowphase --pairs 30 --revisits 3 --json
+  check_json '
+for k in ("reference_apart_ns", "fast_apart_ns", "reference_touching_ns", "fast_touching_ns", "vertices"):
+    assert d[k] > 0, k
+assert 15 <= d["vertices"] <= 30, d["vertices"]
+assert d["fast_apart_ns"] < d["reference_apart_ns"]
+assert d["contacts_per_touching_pair"] >= 1'
+}
+
 declare -F "case_$case_name" >/dev/null || fail "unknown case"
 "case_$case_name"
 echo "PASS [$case_name]"

@@ -11,11 +11,16 @@ using contact::Pose;
 
 const char *to_string(PoseKind kind) {
   switch (kind) {
-  case PoseKind::Generic: return "generic";
-  case PoseKind::FaceParallel: return "face-parallel";
-  case PoseKind::EdgeParallel: return "edge-parallel";
-  case PoseKind::Hairline: return "hairline";
-  case PoseKind::Apart: return "apart";
+  case PoseKind::Generic:
+    return "generic";
+  case PoseKind::FaceParallel:
+    return "face-parallel";
+  case PoseKind::EdgeParallel:
+    return "edge-parallel";
+  case PoseKind::Hairline:
+    return "hairline";
+  case PoseKind::Apart:
+    return "apart";
   }
   return "?";
 }
@@ -79,13 +84,15 @@ PosePair random_pose_pair(const std::vector<Body> &bodies, Rng &rng) {
   Vec3 u = random_unit(rng), base{0, 0, 0};
   if (kind_roll < 0.25 && ca.num_faces > 0 && cb.num_faces > 0) {
     pp.kind = PoseKind::FaceParallel;
-    const int fa = static_cast<int>(uniform(rng, 0, ca.num_faces)), fb = static_cast<int>(uniform(rng, 0, cb.num_faces));
+    const int fa = static_cast<int>(uniform(rng, 0, ca.num_faces)),
+              fb = static_cast<int>(uniform(rng, 0, cb.num_faces));
     u = rotate(pp.pa.q, ca.face_normals[fa]);
     pp.pb.q = align(cb.face_normals[fb], -u, rng);
     base = uniform(rng, 0, 0.3) * pp.pa.scale * perpendicular_unit(u, rng);
   } else if (kind_roll < 0.45 && ca.num_edges > 0 && cb.num_edges > 0) {
     pp.kind = PoseKind::EdgeParallel;
-    const int ea = static_cast<int>(uniform(rng, 0, ca.num_edges)), eb = static_cast<int>(uniform(rng, 0, cb.num_edges));
+    const int ea = static_cast<int>(uniform(rng, 0, ca.num_edges)),
+              eb = static_cast<int>(uniform(rng, 0, cb.num_edges));
     const Vec3 da = rotate(pp.pa.q, ca.edge_dirs[ea]);
     pp.pb.q = align(cb.edge_dirs[eb], da, rng);
     u = perpendicular_unit(da, rng);

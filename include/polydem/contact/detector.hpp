@@ -22,8 +22,8 @@ namespace polydem::contact {
 
 /// Brute force over every feature pair; core intersection by brute force (vertex inside,
 /// edge through face). The reference every fast path is tested against.
-void detect_reference(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb,
-                      const DetectorOptions &opt, ContactBuffer &out);
+void detect_reference(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb, const DetectorOptions &opt,
+                      ContactBuffer &out);
 
 /// Per-pair state of the fast detector, kept between time steps (a feature-level Verlet list).
 /// At a reference relative pose it holds either a proof that the pair is apart with some slack,
@@ -36,9 +36,9 @@ struct PairCache {
   GjkCache gjk;
   Quat ref_q{1, 0, 0, 0}; ///< relative pose (B in A's frame) when the state was set
   Vec3 ref_t{0, 0, 0};
-  Real slack = 0;                       ///< the state holds while B's points moved less than this (m)
-  std::uint8_t count[3] = {0, 0, 0};    ///< vertex-of-A pairs, vertex-of-B pairs, edge pairs
-  std::uint32_t pairs[3][kMaxPairs];    ///< packed (first id, second kind, second id)
+  Real slack = 0;                    ///< the state holds while B's points moved less than this (m)
+  std::uint8_t count[3] = {0, 0, 0}; ///< vertex-of-A pairs, vertex-of-B pairs, edge pairs
+  std::uint32_t pairs[3][kMaxPairs]; ///< packed (first id, second kind, second id)
 };
 
 /// Same output as detect_reference: exits early when GJK (warm-started from `cache`) proves the

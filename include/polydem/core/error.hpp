@@ -17,9 +17,9 @@ public:
 
 } // namespace polydem
 
-#define POLYDEM_VERIFY(cond, msg)                                                                                   \
-  do {                                                                                                               \
-    if (!(cond)) ::polydem::fail_verify(__FILE__, __LINE__, (msg));                                                  \
+#define POLYDEM_VERIFY(cond, msg)                                                                                      \
+  do {                                                                                                                 \
+    if (!(cond)) ::polydem::fail_verify(__FILE__, __LINE__, (msg));                                                    \
   } while (0)
 
 #ifndef NDEBUG

@@ -14,7 +14,7 @@ namespace polydem::geometry {
 
 struct VoronoiOptions {
   std::uint64_t seed = 1;
-  int count = 10;           ///< shapes wanted
+  int count = 10;              ///< shapes wanted
   Real radius_fraction = 0.05; ///< dilation radius r as a fraction of the cell's equivalent diameter
 };
 

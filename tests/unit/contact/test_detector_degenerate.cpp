@@ -14,8 +14,8 @@ using namespace polydem;
 using namespace polydem::contact;
 using polydem::test::Body;
 using polydem::test::count_type;
-using polydem::test::Detected;
 using polydem::test::detect_ref;
+using polydem::test::Detected;
 
 namespace {
 
@@ -64,8 +64,8 @@ TEST(DetectorDegenerate, SphereAroundCoresTouchesExactlyOnce) {
 TEST(DetectorDegenerate, SphereExactlyAboveEdgesAndCornersTouchesOnce) {
   const Body box(geometry::box_core(1, 1, 1), 0.05), sphere(geometry::point_core(), 0.1);
   const Real h = 0.08 / std::sqrt(2.0), c = 0.08 / std::sqrt(3.0);
-  const Vec3 spots[] = {{0.5 + h, 0.5 + h, 0.2}, {0.5 + c, 0.5 + c, 0.5 + c}, {0.5 + 0.08, 0.5, 0.5},
-                        {0.5, 0.5, 0.58},        {0.0, 0.5, 0.58},          {0.5 + 0.08, 0.0, 0.0}};
+  const Vec3 spots[] = {{0.5 + h, 0.5 + h, 0.2}, {0.5 + c, 0.5 + c, 0.5 + c}, {0.5 + 0.08, 0.5, 0.5}, {0.5, 0.5, 0.58},
+                        {0.0, 0.5, 0.58},        {0.5 + 0.08, 0.0, 0.0}};
   for (const Vec3 &p : spots) {
     const Detected got = detect_both(sphere, at(p), box, at({0, 0, 0}));
     ASSERT_EQ(got.contacts.size(), 1u) << p.x << " " << p.y << " " << p.z;

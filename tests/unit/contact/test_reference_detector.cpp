@@ -9,9 +9,9 @@
 
 using namespace polydem;
 using namespace polydem::contact;
+using polydem::test::Body;
 using polydem::test::count_type;
 using polydem::test::detect_ref;
-using polydem::test::Body;
 
 namespace {
 
