@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "expect_math.hpp"
 #include "polydem/core/error.hpp"
 #include "polydem/geometry/factories.hpp"
 #include "polydem/geometry/hull.hpp"
@@ -24,23 +25,9 @@ constexpr Real kRel = 1e-12;
 
 Mat3 diag(Real a, Real b, Real c) { return {{{a, 0, 0}, {0, b, 0}, {0, 0, c}}}; }
 
-Real max_abs(const Mat3 &m) {
-  Real s = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) s = std::max(s, std::abs(m(i, j)));
-  return s;
-}
-
-void expect_mat_near(const Mat3 &got, const Mat3 &want, Real tol) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(got(i, j), want(i, j), tol) << "(" << i << ", " << j << ")";
-}
-
-void expect_vec_near(const Vec3 &got, const Vec3 &want, Real tol) {
-  EXPECT_NEAR(got.x, want.x, tol);
-  EXPECT_NEAR(got.y, want.y, tol);
-  EXPECT_NEAR(got.z, want.z, tol);
-}
+using test::expect_mat_near;
+using test::expect_vec_near;
+using test::max_abs;
 
 void expect_props(const MassProperties &p, Real volume, Real area, const Mat3 &inertia, Real size) {
   EXPECT_NEAR(p.volume, volume, kRel * volume);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dilated_monte_carlo.hpp"
+#include "expect_math.hpp"
 #include "polydem/geometry/factories.hpp"
 #include "polydem/geometry/hull.hpp"
 #include "polydem/geometry/mass_properties.hpp"
@@ -20,17 +21,8 @@ namespace {
 using test::Rng;
 constexpr Real pi = std::numbers::pi_v<Real>;
 
-Real max_abs(const Mat3 &m) {
-  Real s = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) s = std::max(s, std::abs(m(i, j)));
-  return s;
-}
-
-void expect_mat_near(const Mat3 &got, const Mat3 &want, Real tol) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(got(i, j), want(i, j), tol) << "(" << i << ", " << j << ")";
-}
+using test::expect_mat_near;
+using test::max_abs;
 
 /// A random polyhedron: the hull of n points in an ellipsoid with semi-axes 1, 0.7, 0.5.
 ConvexCore random_hull(Rng &rng, int n) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "expect_math.hpp"
 #include "polydem/core/error.hpp"
 #include "polydem/geometry/factories.hpp"
 #include "polydem/geometry/hull.hpp"
@@ -20,17 +21,8 @@ namespace {
 
 using test::Rng;
 
-Real max_abs(const Mat3 &m) {
-  Real s = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) s = std::max(s, std::abs(m(i, j)));
-  return s;
-}
-
-void expect_mat_near(const Mat3 &got, const Mat3 &want, Real tol) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(got(i, j), want(i, j), tol) << "(" << i << ", " << j << ")";
-}
+using test::expect_mat_near;
+using test::max_abs;
 
 Real determinant(const Mat3 &m) {
   return m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
