@@ -23,7 +23,10 @@ void print_table(const bench::NarrowphaseBenchResult &r, const bench::Narrowphas
                      speed_up(r.reference_apart_ns, r.fast_apart_ns));
   out << fmt::format("{:<10} {:>16.1f} {:>16.1f} {:>8.2f}x\n", "touching", r.reference_touching_ns, r.fast_touching_ns,
                      speed_up(r.reference_touching_ns, r.fast_touching_ns));
+  out << fmt::format("{:<10} {:>16.1f} {:>16.1f} {:>8.2f}x\n", "deep", r.reference_deep_ns, r.fast_deep_ns,
+                     speed_up(r.reference_deep_ns, r.fast_deep_ns));
   out << fmt::format("contacts per touching pair: {:.2f}\n", r.contacts_per_touching_pair);
+  out << "touching: core distance 0.9-0.999 x (r_A + r_B); deep: 0.3-0.95 x (r_A + r_B)\n";
 }
 
 void print_json(const bench::NarrowphaseBenchResult &r, std::ostream &out) {
@@ -32,6 +35,7 @@ void print_json(const bench::NarrowphaseBenchResult &r, std::ostream &out) {
   w.field("reference_apart_ns", r.reference_apart_ns).field("fast_apart_ns", r.fast_apart_ns);
   w.field("reference_touching_ns", r.reference_touching_ns).field("fast_touching_ns", r.fast_touching_ns);
   w.field("vertices", r.vertices).field("contacts_per_touching_pair", r.contacts_per_touching_pair);
+  w.field("reference_deep_ns", r.reference_deep_ns).field("fast_deep_ns", r.fast_deep_ns);
   w.end_object();
   out << '\n';
 }

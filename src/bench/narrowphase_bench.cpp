@@ -13,10 +13,19 @@ namespace {
 constexpr int kShapes = 12;
 constexpr Real kStep = 2e-4; ///< motion per visit, relative to the size (a DEM step moves little)
 
-/// Target core distance as a multiple of r_A + r_B: apart pairs (bounding spheres overlapping),
-/// touching pairs (overlap up to 70 % of the reach).
+/// Target core distance as a multiple of r_A + r_B: apart pairs (bounding spheres overlapping);
+/// touching pairs with a DEM-like overlap δ up to 10 % of r_A + r_B (here ≤ 1 % of the size);
+/// deep pairs, overlapping by 5–70 % of r_A + r_B (far deeper than a stable DEM run allows).
 Real target_factor(PairCategory category, Rng &rng) {
-  return category == PairCategory::Apart ? uniform(rng, 1.1, 4.0) : uniform(rng, 0.3, 0.95);
+  switch (category) {
+  case PairCategory::Apart:
+    return uniform(rng, 1.1, 4.0);
+  case PairCategory::Touching:
+    return uniform(rng, 0.9, 0.999);
+  case PairCategory::Deep:
+    return uniform(rng, 0.3, 0.95);
+  }
+  return 1;
 }
 
 } // namespace
@@ -98,7 +107,8 @@ template <class Step> double time_steps(NarrowphaseWorkload &w, Step step, doubl
 NarrowphaseBenchResult run_narrowphase_bench(const NarrowphaseBenchOptions &opt) {
   NarrowphaseBenchResult r;
   double contacts = 0, ref_contacts = 0;
-  NarrowphaseWorkload apart(opt, PairCategory::Apart), touching(opt, PairCategory::Touching);
+  NarrowphaseWorkload apart(opt, PairCategory::Apart), touching(opt, PairCategory::Touching),
+      deep(opt, PairCategory::Deep);
   r.vertices = apart.mean_vertices();
   r.reference_apart_ns = time_steps(
       apart, [&](int v) { return apart.step_reference(v); }, contacts);
@@ -110,6 +120,11 @@ NarrowphaseBenchResult run_narrowphase_bench(const NarrowphaseBenchOptions &opt)
       touching, [&](int v) { return touching.step_fast(v); }, contacts);
   POLYDEM_VERIFY(contacts == ref_contacts, "narrowphase bench: fast and reference detectors disagree");
   r.contacts_per_touching_pair = contacts;
+  r.reference_deep_ns = time_steps(
+      deep, [&](int v) { return deep.step_reference(v); }, ref_contacts);
+  r.fast_deep_ns = time_steps(
+      deep, [&](int v) { return deep.step_fast(v); }, contacts);
+  POLYDEM_VERIFY(contacts == ref_contacts, "narrowphase bench: fast and reference detectors disagree");
   return r;
 }
 

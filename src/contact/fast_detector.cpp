@@ -46,11 +46,15 @@ template <class Height> void select(const CoreView &c, Height height, Real thres
       }
 }
 
-/// Upper bound on how far any point of B (|x| ≤ rb in B's frame) moved in A's frame since the
-/// cache's reference relative pose: |Δt| + 2 rb |vec(q_ref* q)| (the chord of the rotation).
-Real motion_bound(const PairCache &cache, const PairFrame &fr, Real rb) {
+/// Bounds on how far the points moved relative to the other body since the cache's reference
+/// relative pose: B's points (|x| ≤ rb) in A's frame, |Δt| + 2 rb |vec(q_ref* q)| (the chord of
+/// the rotation); A's points (|x| ≤ ra) in B's frame, |Δt| + 2 (|t_ref| + ra) |vec(q_ref* q)|.
+detail::ListMotion motion_bound(const PairCache &cache, const PairFrame &fr, Real ra, Real rb, Real reach,
+                                Real margin) {
   const Quat d = conj(cache.ref_q) * fr.q_rel;
-  return norm(fr.t_rel - cache.ref_t) + 2 * rb * std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  const Real dt = norm(fr.t_rel - cache.ref_t), vq = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  const Real moved_b = dt + 2 * rb * vq, moved_a = dt + 2 * (cache.ref_t_norm + ra) * vq;
+  return {reach + moved_b + margin, moved_a + margin, moved_b + margin};
 }
 
 void run_tests(const detail::PairContext &ctx, const detail::FeatureList &la, const detail::FeatureList &lb,
@@ -74,9 +78,13 @@ void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pos
   const PairFrame &fr = ctx.frame;
   const Real size = fr.sa * a.core_radius + fr.sb * b.core_radius;
   const Real margin = kPruneRel * (ctx.reach + size);
-  if (cache.state != PairCache::State::Empty && motion_bound(cache, fr, fr.sb * b.core_radius) < cache.slack) {
-    if (cache.state == PairCache::State::Near) detail::run_pair_lists(ctx, cache, out);
-    return;
+  if (cache.state != PairCache::State::Empty) {
+    const detail::ListMotion m =
+        motion_bound(cache, fr, fr.sa * a.core_radius, fr.sb * b.core_radius, ctx.reach, margin);
+    if (m.moved_b - margin < cache.slack) {
+      if (cache.state == PairCache::State::Near) detail::run_pair_lists(ctx, cache, m, out);
+      return;
+    }
   }
   const Real skin = opt.candidate_skin() * ctx.reach;
   const Real rho = ctx.reach + skin;
@@ -88,6 +96,7 @@ void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pos
   }
   cache.ref_q = fr.q_rel;
   cache.ref_t = fr.t_rel;
+  cache.ref_t_norm = norm(fr.t_rel);
   // The slack keeps a 2·margin safety for the rounding of the motion bound itself.
   if (g.gap >= ctx.reach + margin) {
     cache.state = PairCache::State::Apart;
@@ -107,7 +116,7 @@ void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pos
   if (detail::build_pair_lists(ctx, ca.list(), cb.list(), rho + margin, cache)) {
     cache.state = PairCache::State::Near;
     cache.slack = std::min(skin, g.gap) - 2 * margin;
-    detail::run_pair_lists(ctx, cache, out);
+    detail::run_pair_lists(ctx, cache, {ctx.reach + margin, margin, margin}, out);
   } else {
     run_tests(ctx, ca.list(), cb.list(), out);
   }

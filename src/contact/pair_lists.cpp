@@ -1,41 +1,54 @@
 #include "pair_lists.hpp"
 
+#include <cmath>
+
 #include "polydem/contact/distance_kernels.hpp"
 
 namespace polydem::contact::detail {
 
 namespace {
 
+/// d as a float never above d (a conservative lower bound).
+float lower_float(Real d) {
+  float f = static_cast<float>(d);
+  return static_cast<Real>(f) > d ? std::nextafter(f, 0.0f) : f;
+}
+
+/// Appends to the cache's entries; the three lists follow each other.
 struct ListWriter {
-  std::uint32_t *out;
+  PairCache::Entry *out;
+  Real threshold;
   int n = 0;
   bool overflow = false;
-  void add(int first, FeatureKind kind, int second) {
+  /// Lists the pair when its distance d is below the threshold; `gap()` gives its owner gap.
+  template <class Gap> void add(int first, FeatureKind kind, int second, Real d, Gap gap) {
+    if (!(d < threshold)) return;
     if (n == PairCache::kMaxPairs) {
       overflow = true;
       return;
     }
-    out[n++] = pack_pair(first, kind, second);
+    out[n++] = {pack_pair(first, kind, second), lower_float(d), lower_float(gap())};
   }
 };
 
 Vec3 vertex_b_in_a(const PairContext &ctx, int j) { return ctx.frame.b_to_a(scaled_vertex(ctx.b, ctx.frame.sb, j)); }
 
-void edge_distance_pairs(const PairContext &ctx, const FeatureList &lf, const Vec3 &p, const CoreView &c, Real s,
-                         int first, Real threshold, ListWriter &w) {
+/// Pairs of the point p (vertex `first`, in c's frame) with the listed faces and edges of c.
+void point_pairs(const FeatureList &lf, const Vec3 &p, const CoreView &c, Real s, int first, ListWriter &w) {
+  for (int k = 0; k < lf.num_faces; ++k) {
+    const int f = lf.faces[k];
+    // The plane distance alone often rules a face out.
+    const Real h = dot(p - scaled_vertex(c, s, c.face_vertices[c.face_offsets[f]]), c.face_normals[f]);
+    if (!(std::abs(h) < w.threshold)) continue;
+    w.add(first, FeatureKind::Face, f, point_face_distance_lower(c, s, f, p),
+          [&] { return face_owner_gap(c, s, f, p); });
+  }
   for (int k = 0; k < lf.num_edges; ++k) {
     const int e = lf.edges[k];
-    if (point_segment_distance(p, scaled_vertex(c, s, c.edges[2 * e]), scaled_vertex(c, s, c.edges[2 * e + 1])) <
-        threshold)
-      w.add(first, FeatureKind::Edge, e);
+    w.add(first, FeatureKind::Edge, e,
+          point_segment_distance(p, scaled_vertex(c, s, c.edges[2 * e]), scaled_vertex(c, s, c.edges[2 * e + 1])),
+          [&] { return edge_owner_gap(c, s, e, p); });
   }
-  (void)ctx;
-}
-
-void face_distance_pairs(const FeatureList &lf, const Vec3 &p, const CoreView &c, Real s, int first, Real threshold,
-                         ListWriter &w) {
-  for (int k = 0; k < lf.num_faces; ++k)
-    if (point_face_distance(c, s, lf.faces[k], p) < threshold) w.add(first, FeatureKind::Face, lf.faces[k]);
 }
 
 } // namespace
@@ -43,69 +56,76 @@ void face_distance_pairs(const FeatureList &lf, const Vec3 &p, const CoreView &c
 bool build_pair_lists(const PairContext &ctx, const FeatureList &ca, const FeatureList &cb, Real threshold,
                       PairCache &cache) {
   const Real sa = ctx.frame.sa, sb = ctx.frame.sb;
-  ListWriter va{cache.pairs[0]}, vb{cache.pairs[1]}, ee{cache.pairs[2]};
+  ListWriter w{cache.entries, threshold};
+  int ends[3];
   for (int k = 0; k < ca.num_vertices; ++k) {
     const int i = ca.vertices[k];
     const Vec3 p_b = ctx.frame.a_to_b(scaled_vertex(ctx.a, sa, i));
-    face_distance_pairs(cb, p_b, ctx.b, sb, i, threshold, va);
-    edge_distance_pairs(ctx, cb, p_b, ctx.b, sb, i, threshold, va);
+    point_pairs(cb, p_b, ctx.b, sb, i, w);
     for (int m = 0; m < cb.num_vertices; ++m)
-      if (norm(p_b - scaled_vertex(ctx.b, sb, cb.vertices[m])) < threshold)
-        va.add(i, FeatureKind::Vertex, cb.vertices[m]);
+      w.add(i, FeatureKind::Vertex, cb.vertices[m], norm(p_b - scaled_vertex(ctx.b, sb, cb.vertices[m])),
+            [&] { return vertex_owner_gap(ctx.b, sb, cb.vertices[m], p_b); });
   }
-  for (int k = 0; k < cb.num_vertices; ++k) {
-    const int j = cb.vertices[k];
-    const Vec3 p_a = vertex_b_in_a(ctx, j);
-    face_distance_pairs(ca, p_a, ctx.a, sa, j, threshold, vb);
-    edge_distance_pairs(ctx, ca, p_a, ctx.a, sa, j, threshold, vb);
-  }
+  ends[0] = w.n;
+  for (int k = 0; k < cb.num_vertices; ++k)
+    point_pairs(ca, vertex_b_in_a(ctx, cb.vertices[k]), ctx.a, sa, cb.vertices[k], w);
+  ends[1] = w.n;
   for (int kb = 0; kb < cb.num_edges; ++kb) {
     const int eb = cb.edges[kb];
     const Vec3 b0 = vertex_b_in_a(ctx, ctx.b.edges[2 * eb]), b1 = vertex_b_in_a(ctx, ctx.b.edges[2 * eb + 1]);
+    const Vec3 mid_b = Real(0.5) * (b0 + b1);
+    const Real half_b = Real(0.5) * norm(b1 - b0);
     for (int ka = 0; ka < ca.num_edges; ++ka) {
       const int ea = ca.edges[ka];
-      if (segment_distance(scaled_vertex(ctx.a, sa, ctx.a.edges[2 * ea]),
-                           scaled_vertex(ctx.a, sa, ctx.a.edges[2 * ea + 1]), b0, b1) < threshold)
-        ee.add(eb, FeatureKind::Edge, ea);
+      const Vec3 a0 = scaled_vertex(ctx.a, sa, ctx.a.edges[2 * ea]),
+                 a1 = scaled_vertex(ctx.a, sa, ctx.a.edges[2 * ea + 1]);
+      // Bounding spheres of the two edges first: cheap, and rules out most pairs.
+      if (!(norm(Real(0.5) * (a0 + a1) - mid_b) - Real(0.5) * norm(a1 - a0) - half_b < w.threshold)) continue;
+      w.add(eb, FeatureKind::Edge, ea, segment_distance(a0, a1, b0, b1), [] { return Real(0); });
     }
   }
-  if (va.overflow || vb.overflow || ee.overflow) return false;
-  cache.count[0] = static_cast<std::uint8_t>(va.n);
-  cache.count[1] = static_cast<std::uint8_t>(vb.n);
-  cache.count[2] = static_cast<std::uint8_t>(ee.n);
+  ends[2] = w.n;
+  if (w.overflow) return false;
+  cache.count[0] = static_cast<std::uint8_t>(ends[0]);
+  cache.count[1] = static_cast<std::uint8_t>(ends[1] - ends[0]);
+  cache.count[2] = static_cast<std::uint8_t>(ends[2] - ends[1]);
   return true;
 }
 
-void run_pair_lists(const PairContext &ctx, const PairCache &cache, ContactBuffer &out) {
+void run_pair_lists(const PairContext &ctx, const PairCache &cache, const ListMotion &motion, ContactBuffer &out) {
+  const Real keep_below = motion.keep_below;
+  const PairCache::Entry *e = cache.entries;
+  const PairCache::Entry *const end_a = e + cache.count[0], *const end_b = end_a + cache.count[1],
+                                *const end_e = end_b + cache.count[2];
   int last = -1;
   Vec3 p_a{0, 0, 0}, p_b{0, 0, 0};
-  for (int k = 0; k < cache.count[0]; ++k) {
-    const std::uint32_t p = cache.pairs[0][k];
-    if (pair_first(p) != last) {
-      last = pair_first(p);
+  for (; e != end_a; ++e) {
+    if (!(e->dist < keep_below) || e->gap > motion.moved_a) continue;
+    if (pair_first(e->pair) != last) {
+      last = pair_first(e->pair);
       p_a = scaled_vertex(ctx.a, ctx.frame.sa, last);
       p_b = ctx.frame.a_to_b(p_a);
     }
-    vertex_a_feature(ctx, last, p_a, p_b, pair_kind(p), pair_second(p), out);
+    vertex_a_feature(ctx, last, p_a, p_b, pair_kind(e->pair), pair_second(e->pair), out);
   }
   last = -1;
-  for (int k = 0; k < cache.count[1]; ++k) {
-    const std::uint32_t p = cache.pairs[1][k];
-    if (pair_first(p) != last) {
-      last = pair_first(p);
+  for (; e != end_b; ++e) {
+    if (!(e->dist < keep_below) || e->gap > motion.moved_b) continue;
+    if (pair_first(e->pair) != last) {
+      last = pair_first(e->pair);
       p_a = ctx.frame.b_to_a(scaled_vertex(ctx.b, ctx.frame.sb, last));
     }
-    vertex_b_feature(ctx, last, p_a, pair_kind(p), pair_second(p), out);
+    vertex_b_feature(ctx, last, p_a, pair_kind(e->pair), pair_second(e->pair), out);
   }
   last = -1;
   MappedEdge mb{};
-  for (int k = 0; k < cache.count[2]; ++k) {
-    const std::uint32_t p = cache.pairs[2][k];
-    if (pair_first(p) != last) {
-      last = pair_first(p);
+  for (; e != end_e; ++e) {
+    if (!(e->dist < keep_below)) continue;
+    if (pair_first(e->pair) != last) {
+      last = pair_first(e->pair);
       mb = map_edge_b(ctx, last);
     }
-    edge_edge_contact(ctx, pair_second(p), mb, out);
+    edge_edge_contact(ctx, pair_second(e->pair), mb, out);
   }
   finish_contacts(ctx, out);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Internal to the contact module: the fast detector's cached feature-pair lists. Built from the
-// slab candidates by keeping only the pairs whose clamped distance is below ρ = reach + skin
+// slab candidates by keeping only the pairs whose clamped distance (for faces a lower bound) is
+// below ρ = reach + skin
 // (a feature pair that touches later, after a relative motion D < skin, was closer than
 // reach + D < ρ when the lists were built); run with the reference's single-pair routines.
 
@@ -20,7 +21,14 @@ inline int pair_second(std::uint32_t p) { return static_cast<int>(p & 511u); }
 bool build_pair_lists(const PairContext &ctx, const FeatureList &ca, const FeatureList &cb, Real threshold,
                       PairCache &cache);
 
-/// Tests every cached pair and finishes the contact set.
-void run_pair_lists(const PairContext &ctx, const PairCache &cache, ContactBuffer &out);
+/// How far things may have moved since the lists were built (m, margins included).
+struct ListMotion {
+  Real keep_below; ///< pairs with a listed distance below this are tested: reach + D_B + margin
+  Real moved_a;    ///< bound on the motion of A's vertices in B's frame (vertex-of-A pairs)
+  Real moved_b;    ///< bound on the motion of B's vertices in A's frame (vertex-of-B pairs)
+};
+
+/// Tests every cached pair that may touch after the motion and finishes the contact set.
+void run_pair_lists(const PairContext &ctx, const PairCache &cache, const ListMotion &motion, ContactBuffer &out);
 
 } // namespace polydem::contact::detail

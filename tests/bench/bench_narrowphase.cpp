@@ -33,11 +33,13 @@ template <bool Fast> void run(benchmark::State &state, PairCategory category) {
 
 void FastApart(benchmark::State &s) { run<true>(s, PairCategory::Apart); }
 void FastTouching(benchmark::State &s) { run<true>(s, PairCategory::Touching); }
+void FastDeep(benchmark::State &s) { run<true>(s, PairCategory::Deep); }
 void ReferenceApart(benchmark::State &s) { run<false>(s, PairCategory::Apart); }
 void ReferenceTouching(benchmark::State &s) { run<false>(s, PairCategory::Touching); }
 
 BENCHMARK(FastApart)->Unit(benchmark::kMicrosecond);
 BENCHMARK(FastTouching)->Unit(benchmark::kMicrosecond);
+BENCHMARK(FastDeep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ReferenceApart)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ReferenceTouching)->Unit(benchmark::kMicrosecond);
 

@@ -2,8 +2,9 @@
 // The narrow-phase benchmark behind `polydem bench narrowphase` and tests/bench: ns per pair for
 // the reference and the fast detector on ballast-like Voronoi shapes (15–30 core vertices), for
 // (a) pairs whose bounding spheres overlap but whose cores are farther apart than r_A + r_B, and
-// (b) touching pairs. Each pair is revisited after a small random motion, as in a running
-// simulation (every pair once per step, the steps in turn), so per-pair caches count.
+// (b) touching pairs (core distance 0.9–0.999 × (r_A + r_B): a DEM-like overlap), and, for
+// reference, (c) deep pairs (core distance 0.3–0.95 × (r_A + r_B)). Each pair is revisited after a small random motion,
+// as in a running simulation (every pair once per step, the steps in turn), so per-pair caches count.
 
 #include <cstdint>
 #include <memory>
@@ -25,9 +26,10 @@ struct NarrowphaseBenchResult {
   double reference_touching_ns = 0, fast_touching_ns = 0;
   double vertices = 0; ///< mean core vertices of the shapes used
   double contacts_per_touching_pair = 0;
+  double reference_deep_ns = 0, fast_deep_ns = 0;
 };
 
-enum class PairCategory { Apart, Touching };
+enum class PairCategory { Apart, Touching, Deep };
 
 /// Pairs of one category with their precomputed poses for every visit.
 class NarrowphaseWorkload {

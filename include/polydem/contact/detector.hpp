@@ -29,16 +29,29 @@ void detect_reference(const CoreView &a, const Pose &pa, const CoreView &b, cons
 /// At a reference relative pose it holds either a proof that the pair is apart with some slack,
 /// or the feature pairs closer than r_A + r_B + skin (vertex of A – feature of B, vertex of B –
 /// edge/face of A, edge–edge). Both stay valid while every point of B has moved, relative to A,
-/// less than `slack` since — a bound computed in O(1) from the relative pose (|Δt| + 2 R_B |vec(Δq)|).
+/// less than `slack` since — a bound D computed in O(1) from the relative pose (|Δt| + 2 R_B |vec(Δq)|).
+/// A listed pair whose distance then was d₀ is skipped while d₀ − D ≥ r_A + r_B: it cannot touch;
+/// a vertex pair whose owner gap was g₀ is skipped while the vertex moved less than g₀: it cannot
+/// be owned. The cache assumes the pair's shapes and scales do not change: reset it (PairCache{})
+/// if they do.
 struct PairCache {
-  static constexpr int kMaxPairs = 48; ///< per list; beyond, the pair is not cached
-  enum class State : std::uint8_t { Empty, Apart, Near } state = State::Empty;
-  GjkCache gjk;
-  Quat ref_q{1, 0, 0, 0}; ///< relative pose (B in A's frame) when the state was set
-  Vec3 ref_t{0, 0, 0};
+  static constexpr int kMaxPairs = 96; ///< the three lists together; beyond, the pair is not cached
+  enum class State : std::uint8_t { Empty, Apart, Near };
+  /// One listed feature pair: packed (first id, second kind, second id), lower bounds of its
+  /// distance and, for vertex pairs, of its owner gap (feature_tests.hpp) at the reference pose (m).
+  struct Entry {
+    std::uint32_t pair;
+    float dist, gap;
+  };
+  // Hot fields first: a visit with a valid cache reads these and its few entries only.
+  State state = State::Empty;
+  std::uint8_t count[3] = {0, 0, 0}; ///< vertex-of-A pairs, vertex-of-B pairs, edge pairs (in order)
   Real slack = 0;                    ///< the state holds while B's points moved less than this (m)
-  std::uint8_t count[3] = {0, 0, 0}; ///< vertex-of-A pairs, vertex-of-B pairs, edge pairs
-  std::uint32_t pairs[3][kMaxPairs]; ///< packed (first id, second kind, second id)
+  Quat ref_q{1, 0, 0, 0};            ///< relative pose (B in A's frame) when the state was set
+  Vec3 ref_t{0, 0, 0};
+  Real ref_t_norm = 0;
+  Entry entries[kMaxPairs];
+  GjkCache gjk;
 };
 
 /// Same output as detect_reference: exits early when GJK (warm-started from `cache`) proves the

@@ -4,6 +4,7 @@
 // intersection test and the fast detector's pruning.
 
 #include <algorithm>
+#include <cmath>
 
 #include "polydem/contact/pair_frame.hpp"
 
@@ -45,23 +46,17 @@ POLYDEM_HD inline Real point_segment_distance(const Vec3 &p, const Vec3 &a, cons
   return norm(p - (a + t * d));
 }
 
-/// Distance from p (core frame, scale s) to face f of the core, a convex polygon.
-POLYDEM_HD inline Real point_face_distance(const CoreView &c, Real s, int f, const Vec3 &p) {
+/// A lower bound of the distance from p (core frame, scale s) to face f of the core: the plane
+/// distance |h|, combined with how far p lies outside the face's most violated edge line, o:
+/// the face lies in the half-plane inside that edge, so its distance is at least √(h² + o²).
+/// Exact when p projects inside the face.
+POLYDEM_HD inline Real point_face_distance_lower(const CoreView &c, Real s, int f, const Vec3 &p) {
   const int begin = c.face_offsets[f], end = c.face_offsets[f + 1];
-  bool inside = true;
-  for (int k = begin; k < end && inside; ++k)
-    inside = dot(p - scaled_vertex(c, s, c.face_vertices[k]), c.half_edge_inward[k]) >= 0;
-  if (inside) {
-    const Real h = dot(p - scaled_vertex(c, s, c.face_vertices[begin]), c.face_normals[f]);
-    return h < 0 ? -h : h;
-  }
-  Real d = 1e300;
-  for (int k = begin; k < end; ++k) {
-    const int next = k + 1 < end ? k + 1 : begin;
-    d = std::min(d, point_segment_distance(p, scaled_vertex(c, s, c.face_vertices[k]),
-                                           scaled_vertex(c, s, c.face_vertices[next])));
-  }
-  return d;
+  Real outside = 0;
+  for (int k = begin; k < end; ++k)
+    outside = std::max(outside, -dot(p - scaled_vertex(c, s, c.face_vertices[k]), c.half_edge_inward[k]));
+  const Real h = dot(p - scaled_vertex(c, s, c.face_vertices[begin]), c.face_normals[f]);
+  return std::sqrt(h * h + outside * outside);
 }
 
 } // namespace polydem::contact

@@ -55,7 +55,7 @@ public:
   /// vertex/edge side of a contact and of the face–face test: features whose cone misses the
   /// contact normal by less than α count. candidate_skin: skin of the fast detector's per-pair
   /// feature lists as a fraction of r_A + r_B (≥ 0): longer-lived lists, no change in results.
-  explicit DetectorOptions(Real parallel_tol = 1e-2, Real candidate_skin = 0.25);
+  explicit DetectorOptions(Real parallel_tol = 1e-2, Real candidate_skin = 0.1);
 
   Real parallel_tol() const { return parallel_tol_; }
   Real candidate_skin() const { return candidate_skin_; }

@@ -12,6 +12,8 @@
 // Cone acceptance (tolerant): the contact direction n (unit, away from the core) lies within the
 // angular tolerance α of the feature's normal cone: n·u_k ≤ sin α (vertex), n·t_k ≤ sin α (edge).
 
+#include <algorithm>
+
 #include "polydem/contact/pair_frame.hpp"
 
 namespace polydem::contact {
@@ -65,6 +67,39 @@ POLYDEM_HD inline bool vertex_owns_point(const CoreView &c, Real s, int i, const
   out.q = v;
   out.dist = norm(p - v);
   return true;
+}
+
+// Owner gaps: how far p must move, at least, before the feature can own it (0 when it may own it
+// now) — the largest violation of its ownership constraints above, each linear in p with a unit
+// gradient, so 1-Lipschitz. A point that moves less than the gap stays unowned.
+
+POLYDEM_HD inline Real face_owner_gap(const CoreView &c, Real s, int f, const Vec3 &p) {
+  const int begin = c.face_offsets[f], end = c.face_offsets[f + 1];
+  Real gap = -dot(p - scaled_vertex(c, s, c.face_vertices[begin]), c.face_normals[f]);
+  for (int k = begin; k < end; ++k) gap = std::max(gap, -half_edge_side(c, s, k, p));
+  return std::max(gap, Real(0));
+}
+
+POLYDEM_HD inline Real edge_owner_gap(const CoreView &c, Real s, int e, const Vec3 &p) {
+  const Vec3 u = c.edge_dirs[e];
+  Real gap =
+      std::max(-dot(p - scaled_vertex(c, s, c.edges[2 * e]), u), dot(p - scaled_vertex(c, s, c.edges[2 * e + 1]), u));
+  for (int side = 0; side < 2; ++side) {
+    const int k = c.edge_face_half_edge[2 * e + side];
+    if (k >= 0) gap = std::max(gap, half_edge_side(c, s, k, p));
+  }
+  return std::max(gap, Real(0));
+}
+
+POLYDEM_HD inline Real vertex_owner_gap(const CoreView &c, Real s, int i, const Vec3 &p) {
+  const Vec3 v = scaled_vertex(c, s, i);
+  Real gap = 0;
+  for (int k = c.vertex_edge_offsets[i]; k < c.vertex_edge_offsets[i + 1]; ++k) {
+    const int e = c.vertex_edges[k];
+    const Real t = dot(p - v, c.edge_dirs[e]);
+    gap = std::max(gap, c.edges[2 * e] == i ? t : -t);
+  }
+  return gap;
 }
 
 /// n: unit, body frame, pointing away from the core.
