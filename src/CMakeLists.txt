@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(geometry)
+add_subdirectory(laws)
 add_subdirectory(contact)
 add_subdirectory(bench)
 add_subdirectory(app)

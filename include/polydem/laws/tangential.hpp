@@ -1,0 +1,43 @@
+#pragma once
+// Tangential contact law, per feature contact: an incremental force with Mindlin's
+// force-dependent stiffness and a Coulomb limit. SI units.
+//   K_t = 2 [3 G² (1 − ν) |F_n| R_c]^{1/3} / (2 − ν)                              [N/m]
+//   F_t ← R(F_t) − K_t Δt v_t,   then |F_t| ≤ μ |F_n|
+// R(F_t) turns the stored force into the current tangent plane (⊥ n) keeping its magnitude; v_t
+// is the tangential relative velocity at the contact point. The *force* is updated, never a
+// stored displacement times a changing K_t (DESIGN.md §1). For like spheres K_t / (dF_n/dδ) =
+// 2(1 − ν)/(2 − ν), Mindlin's ratio.
+
+#include <cmath>
+
+#include "polydem/core/vec3.hpp"
+
+namespace polydem::laws {
+
+/// K_t  [N/m]
+POLYDEM_HD inline Real mindlin_stiffness(Real shear_modulus, Real poisson, Real normal_force, Real contact_radius) {
+  const Real fn = normal_force < 0 ? -normal_force : normal_force;
+  return Real(2) * std::cbrt(Real(3) * shear_modulus * shear_modulus * (Real(1) - poisson) * fn * contact_radius) /
+         (Real(2) - poisson);
+}
+
+struct TangentialUpdate {
+  Vec3 force;   ///< the new tangential force on body A (N), ⊥ n
+  bool sliding; ///< the Coulomb limit was reached
+};
+
+/// One step of the incremental tangential force; n the unit contact normal (either sign).
+POLYDEM_HD inline TangentialUpdate update_tangential(const Vec3 &force, const Vec3 &n, const Vec3 &v_t, Real k_t,
+                                                     Real dt, Real mu, Real normal_force) {
+  // Into the new tangent plane, magnitude kept (the contact frame rotated with the bodies).
+  const Real magnitude = norm(force);
+  Vec3 f = force - dot(force, n) * n;
+  const Real projected = norm(f);
+  f = projected > 0 ? (magnitude / projected) * f : Vec3{0, 0, 0};
+  f -= (k_t * dt) * (v_t - dot(v_t, n) * n);
+  const Real limit = mu * (normal_force < 0 ? -normal_force : normal_force), now = norm(f);
+  if (now > limit) return {(limit / now) * f, true};
+  return {f, false};
+}
+
+} // namespace polydem::laws

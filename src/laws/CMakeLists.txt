@@ -1,0 +1,1 @@
+polydem_module(laws DEPS polydem::core)
