@@ -1,0 +1,61 @@
+#pragma once
+// Rigid-body rotation with quaternions and the principal inertia: the symplectic free-rotor
+// splitting of Dullweber, Leimkuhler & McLachlan (1997). State: orientation q (body -> world)
+// and the angular momentum π in the body (principal) frame; moments I = (I₁, I₂, I₃) (kg·m²).
+// The free rotor's kinetic energy T = Σ π_i²/(2 I_i) splits into three exactly solvable flows,
+// each a rotation of the body about its own axis i by θ = h π_i / I_i:
+//   q ← q · rot_i(θ),   π ← rot_i(−θ) π          (world angular momentum R(q) π unchanged)
+// composed symmetrically, 1(h/2) 2(h/2) 3(h) 2(h/2) 1(h/2): second order, time-reversible,
+// symplectic. A torque enters as half kicks around it: π ← π + (h/2) τ_body (DESIGN.md §1).
+// Kernels: pure, host/device, no allocation.
+
+#include "polydem/core/mat3.hpp"
+
+namespace polydem::integration {
+
+struct RotorState {
+  Quat q;  ///< orientation, body -> world (unit)
+  Vec3 pi; ///< angular momentum in the body frame (kg·m²/s)
+};
+
+/// Rotation of the body about its own principal axis `axis` (0, 1, 2) by `angle` (rad).
+POLYDEM_HD inline void rotate_about_body_axis(RotorState &s, int axis, Real angle) {
+  const Real c = std::cos(Real(0.5) * angle), sn = std::sin(Real(0.5) * angle);
+  const Quat r{c, axis == 0 ? sn : Real(0), axis == 1 ? sn : Real(0), axis == 2 ? sn : Real(0)};
+  s.q = s.q * r;
+  // π ← rot_axis(−angle) π: components in the rotated body frame.
+  const Real ca = std::cos(angle), sa = std::sin(angle);
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  Real p[3] = {s.pi.x, s.pi.y, s.pi.z};
+  const Real pi_i = p[i], pi_j = p[j];
+  p[i] = ca * pi_i + sa * pi_j;
+  p[j] = -sa * pi_i + ca * pi_j;
+  s.pi = {p[0], p[1], p[2]};
+}
+
+/// One free-rotor step of length h (no torque); renormalises q.
+POLYDEM_HD inline void free_rotor_step(RotorState &s, const Vec3 &inertia, Real h) {
+  rotate_about_body_axis(s, 0, Real(0.5) * h * s.pi.x / inertia.x);
+  rotate_about_body_axis(s, 1, Real(0.5) * h * s.pi.y / inertia.y);
+  rotate_about_body_axis(s, 2, h * s.pi.z / inertia.z);
+  rotate_about_body_axis(s, 1, Real(0.5) * h * s.pi.y / inertia.y);
+  rotate_about_body_axis(s, 0, Real(0.5) * h * s.pi.x / inertia.x);
+  s.q = normalized(s.q);
+}
+
+/// Half kick by a world-frame torque τ (N·m): π ← π + (h/2) R(q)ᵀ τ.
+POLYDEM_HD inline void torque_half_kick(RotorState &s, const Vec3 &torque_world, Real h) {
+  s.pi += (Real(0.5) * h) * rotate_inv(s.q, torque_world);
+}
+
+/// ω in the world frame (rad/s): R(q) (π_i / I_i).
+POLYDEM_HD inline Vec3 angular_velocity_world(const RotorState &s, const Vec3 &inertia) {
+  return rotate(s.q, {s.pi.x / inertia.x, s.pi.y / inertia.y, s.pi.z / inertia.z});
+}
+
+/// Rotational kinetic energy Σ π_i² / (2 I_i) (J).
+POLYDEM_HD inline Real rotational_energy(const RotorState &s, const Vec3 &inertia) {
+  return Real(0.5) * (s.pi.x * s.pi.x / inertia.x + s.pi.y * s.pi.y / inertia.y + s.pi.z * s.pi.z / inertia.z);
+}
+
+} // namespace polydem::integration
