@@ -1,6 +1,7 @@
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(laws)
+add_subdirectory(neighbor)
 add_subdirectory(contact)
 add_subdirectory(bench)
 add_subdirectory(app)

@@ -1,0 +1,1 @@
+polydem_module(neighbor DEPS polydem::core)
