@@ -1,0 +1,1 @@
+polydem_module(particles DEPS polydem::core)

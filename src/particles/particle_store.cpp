@@ -1,0 +1,156 @@
+#include "polydem/particles/particle_store.hpp"
+
+#include <array>
+
+#include <fmt/format.h>
+
+#include "polydem/core/error.hpp"
+
+namespace polydem::particles {
+
+namespace {
+
+constexpr std::array<ParticleStore::FieldInfo, 12> kFields{{{"gid", 1},
+                                                            {"shape", 1},
+                                                            {"scale", 1},
+                                                            {"mass", 1},
+                                                            {"inertia", 3},
+                                                            {"position", 3},
+                                                            {"quaternion", 4},
+                                                            {"velocity", 3},
+                                                            {"angular_velocity", 3},
+                                                            {"force", 3},
+                                                            {"torque", 3},
+                                                            {"flags", 1}}};
+
+void put(std::vector<Real> &out, const Vec3 &a) { out.insert(out.end(), {a.x, a.y, a.z}); }
+Vec3 take3(std::span<const Real> in, size_t &k) {
+  const Vec3 a{in[k], in[k + 1], in[k + 2]};
+  k += 3;
+  return a;
+}
+
+} // namespace
+
+std::span<const ParticleStore::FieldInfo> ParticleStore::fields() { return kFields; }
+
+int ParticleStore::packed_width() {
+  int w = 0;
+  for (const auto &f : kFields) w += f.width;
+  return w;
+}
+
+void ParticleStore::push(const Particle &p) {
+  gid.push_back(p.gid);
+  shape.push_back(p.shape);
+  scale.push_back(p.scale);
+  mass.push_back(p.mass);
+  inertia.push_back(p.inertia);
+  x.push_back(p.x);
+  q.push_back(p.q);
+  v.push_back(p.v);
+  omega.push_back(p.omega);
+  force.push_back(p.force);
+  torque.push_back(p.torque);
+  flags.push_back(p.flags);
+}
+
+void ParticleStore::set(int i, const Particle &p) {
+  gid[i] = p.gid;
+  shape[i] = p.shape;
+  scale[i] = p.scale;
+  mass[i] = p.mass;
+  inertia[i] = p.inertia;
+  x[i] = p.x;
+  q[i] = p.q;
+  v[i] = p.v;
+  omega[i] = p.omega;
+  force[i] = p.force;
+  torque[i] = p.torque;
+  flags[i] = p.flags;
+}
+
+void ParticleStore::pop() {
+  gid.pop_back();
+  shape.pop_back();
+  scale.pop_back();
+  mass.pop_back();
+  inertia.pop_back();
+  x.pop_back();
+  q.pop_back();
+  v.pop_back();
+  omega.pop_back();
+  force.pop_back();
+  torque.pop_back();
+  flags.pop_back();
+}
+
+void ParticleStore::add_owned(const Particle &p) {
+  POLYDEM_VERIFY(!index_of_.count(p.gid), fmt::format("particle gid {} added twice", p.gid));
+  clear_ghosts();
+  push(p);
+  index_of_[p.gid] = n_owned_++;
+}
+
+void ParticleStore::add_ghost(const Particle &p) { push(p); }
+
+void ParticleStore::clear_ghosts() {
+  while (size() > n_owned_) pop();
+}
+
+void ParticleStore::remove_owned(int index) {
+  POLYDEM_VERIFY(index >= 0 && index < n_owned_, fmt::format("remove_owned: no owned particle at index {}", index));
+  clear_ghosts();
+  index_of_.erase(gid[index]);
+  const int last = n_owned_ - 1;
+  if (index != last) {
+    set(index, get(last));
+    index_of_[gid[index]] = index;
+  }
+  pop();
+  --n_owned_;
+}
+
+int ParticleStore::index_of(Gid g) const {
+  const auto it = index_of_.find(g);
+  return it == index_of_.end() ? -1 : it->second;
+}
+
+Particle ParticleStore::get(int i) const {
+  return {gid[i], shape[i], scale[i], mass[i], inertia[i], x[i], q[i], v[i], omega[i], force[i], torque[i], flags[i]};
+}
+
+void ParticleStore::pack(int i, std::vector<Real> &out) const {
+  // Integers travel exactly as Reals below 2^53.
+  out.insert(out.end(), {static_cast<Real>(gid[i]), static_cast<Real>(shape[i]), scale[i], mass[i]});
+  put(out, inertia[i]);
+  put(out, x[i]);
+  out.insert(out.end(), {q[i].w, q[i].x, q[i].y, q[i].z});
+  put(out, v[i]);
+  put(out, omega[i]);
+  put(out, force[i]);
+  put(out, torque[i]);
+  out.push_back(static_cast<Real>(flags[i]));
+}
+
+Particle ParticleStore::unpack(std::span<const Real> in) {
+  POLYDEM_VERIFY(static_cast<int>(in.size()) >= packed_width(), "ParticleStore::unpack: short buffer");
+  Particle p;
+  size_t k = 0;
+  p.gid = static_cast<Gid>(in[k++]);
+  p.shape = static_cast<int>(in[k++]);
+  p.scale = in[k++];
+  p.mass = in[k++];
+  p.inertia = take3(in, k);
+  p.x = take3(in, k);
+  p.q = {in[k], in[k + 1], in[k + 2], in[k + 3]};
+  k += 4;
+  p.v = take3(in, k);
+  p.omega = take3(in, k);
+  p.force = take3(in, k);
+  p.torque = take3(in, k);
+  p.flags = static_cast<std::uint32_t>(in[k++]);
+  return p;
+}
+
+} // namespace polydem::particles
