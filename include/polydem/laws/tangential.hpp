@@ -14,7 +14,13 @@
 
 namespace polydem::laws {
 
-/// K_t  [N/m]
+/// K_t = 8 G* (3 |F_n| R_c / (8 E*))^{1/3}  [N/m], with the pair's effective moduli (material.hpp).
+POLYDEM_HD inline Real mindlin_stiffness_effective(Real g_star, Real e_star, Real normal_force, Real contact_radius) {
+  const Real fn = normal_force < 0 ? -normal_force : normal_force;
+  return Real(8) * g_star * std::cbrt(Real(3) * fn * contact_radius / (Real(8) * e_star));
+}
+
+/// K_t for like materials  [N/m]
 POLYDEM_HD inline Real mindlin_stiffness(Real shear_modulus, Real poisson, Real normal_force, Real contact_radius) {
   const Real fn = normal_force < 0 ? -normal_force : normal_force;
   return Real(2) * std::cbrt(Real(3) * shear_modulus * shear_modulus * (Real(1) - poisson) * fn * contact_radius) /
