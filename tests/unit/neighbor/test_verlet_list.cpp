@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <random>
 
 #include "polydem/core/error.hpp"
@@ -14,13 +16,26 @@ using namespace polydem::neighbor;
 
 namespace {
 
-std::vector<std::pair<int, int>> brute_force(const std::vector<Vec3> &x, const std::vector<Real> &r, Real skin) {
-  std::vector<std::pair<int, int>> p;
+/// Every pair and every image k ∈ {−1, 0, 1}³ on the periodic axes (none without a box).
+std::vector<NeighborPair> brute_force(const std::vector<Vec3> &x, const std::vector<Real> &r, Real skin,
+                                      const Box *box = nullptr) {
+  std::vector<NeighborPair> p;
+  const auto span = [&](int a) { return box && box->periodic[a] ? 1 : 0; };
   for (size_t i = 0; i < x.size(); ++i)
-    for (size_t j = i + 1; j < x.size(); ++j) {
-      const Real reach = r[i] + r[j] + skin;
-      if (norm2(x[i] - x[j]) < reach * reach) p.emplace_back(static_cast<int>(i), static_cast<int>(j));
-    }
+    for (size_t j = i + 1; j < x.size(); ++j)
+      for (int kx = -span(0); kx <= span(0); ++kx)
+        for (int ky = -span(1); ky <= span(1); ++ky)
+          for (int kz = -span(2); kz <= span(2); ++kz) {
+            const Vec3 shift =
+                box ? Vec3{kx * (box->hi.x - box->lo.x), ky * (box->hi.y - box->lo.y), kz * (box->hi.z - box->lo.z)}
+                    : Vec3{0, 0, 0};
+            const Real reach = r[i] + r[j] + skin;
+            if (norm2(x[j] + shift - x[i]) < reach * reach)
+              p.push_back({static_cast<int>(i),
+                           static_cast<int>(j),
+                           {static_cast<std::int8_t>(kx), static_cast<std::int8_t>(ky), static_cast<std::int8_t>(kz)}});
+          }
+  std::sort(p.begin(), p.end());
   return p;
 }
 
@@ -49,6 +64,38 @@ TEST(VerletList, EqualsBruteForceOnRandomParticles) {
   }
 }
 
+TEST(VerletList, PeriodicBoxesEqualBruteForceOverImages) {
+  test::Rng rng(21);
+  const std::array<std::array<bool, 3>, 3> periodicity{{{true, true, false}, {true, false, false}, {true, true, true}}};
+  for (const auto &per : periodicity)
+    for (int trial = 0; trial < 5; ++trial) {
+      const Box box{{0, 0, 0}, {0.7, 0.4, 0.5}, per};
+      Cloud c;
+      for (int i = 0; i < 150 + 50 * trial; ++i) {
+        c.x.push_back({test::uniform(rng, 0, 0.7), test::uniform(rng, 0, 0.4), test::uniform(rng, 0, 0.5)});
+        c.r.push_back(test::uniform(rng, 0.01, 0.03));
+      }
+      VerletList list;
+      list.build(c.x, c.r, 0.01, box);
+      const auto want = brute_force(c.x, c.r, 0.01, &box);
+      EXPECT_EQ(list.pairs(), want);
+      int wrapped = 0;
+      for (const auto &p : want) wrapped += p.image != std::array<std::int8_t, 3>{0, 0, 0};
+      EXPECT_GT(wrapped, 0); // the test really exercises images
+    }
+}
+
+TEST(VerletList, PeriodicBoxErrorsNameTheProblem) {
+  const std::vector<Vec3> x{{0.1, 0.1, 0.1}, {0.9, 0.1, 0.1}};
+  const std::vector<Real> r{0.1, 0.1};
+  VerletList list;
+  EXPECT_THROW(list.build(x, r, 0.01, Box{{0, 0, 0}, {0.5, 1, 1}, {true, false, false}}), Error); // too short
+  EXPECT_THROW(list.build(x, r, 0.01, Box{{0, 0, 0}, {0.8, 1, 1}, {true, false, false}}), Error); // outside
+  list.build(x, r, 0.01, Box{{0, 0, 0}, {1, 1, 1}, {true, false, false}});
+  ASSERT_EQ(list.pairs().size(), 1u); // across the periodic boundary: j at x_j − L
+  EXPECT_EQ(list.pairs()[0].image[0], -1);
+}
+
 TEST(VerletList, StaysCompleteWhileEveryParticleMovesLessThanHalfTheSkin) {
   test::Rng rng(9);
   Cloud c = random_cloud(rng, 800, 1.0);
@@ -60,7 +107,7 @@ TEST(VerletList, StaysCompleteWhileEveryParticleMovesLessThanHalfTheSkin) {
     ASSERT_FALSE(list.needs_rebuild(c.x));
     // Every pair whose bounding spheres now overlap must be listed.
     for (const auto &pr : brute_force(c.x, c.r, 0))
-      ASSERT_TRUE(std::binary_search(list.pairs().begin(), list.pairs().end(), pr)) << pr.first << "," << pr.second;
+      ASSERT_TRUE(std::binary_search(list.pairs().begin(), list.pairs().end(), pr)) << pr.i << "," << pr.j;
   }
 }
 
