@@ -1,0 +1,1 @@
+polydem_module(interactions DEPS polydem::core)

@@ -1,0 +1,63 @@
+#include "polydem/interactions/contact_history.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "polydem/core/error.hpp"
+
+namespace polydem::interactions {
+
+int ContactHistory::find(const ContactKey &key) const {
+  const auto it = std::lower_bound(keys_.begin(), keys_.end(), key);
+  return it != keys_.end() && *it == key ? static_cast<int>(it - keys_.begin()) : -1;
+}
+
+void ContactHistory::begin_step() {
+  alive_.assign(keys_.size(), 0);
+  fresh_.clear();
+}
+
+ContactState ContactHistory::state(const ContactKey &key) const {
+  const int k = find(key);
+  return k >= 0 ? states_[k] : ContactState{};
+}
+
+void ContactHistory::update(const ContactKey &key, const ContactState &s) {
+  POLYDEM_VERIFY(key.gid_a < key.gid_b,
+                 fmt::format("contact key must have gid_a < gid_b, got {} and {}", key.gid_a, key.gid_b));
+  const int k = find(key);
+  if (k >= 0) {
+    states_[k] = s;
+    alive_[k] = 1;
+  } else {
+    fresh_.emplace_back(key, s);
+  }
+}
+
+void ContactHistory::end_step() {
+  std::vector<ContactKey> keys;
+  std::vector<ContactState> states;
+  keys.reserve(keys_.size() + fresh_.size());
+  states.reserve(keys.capacity());
+  std::sort(fresh_.begin(), fresh_.end(), [](const auto &x, const auto &y) { return x.first < y.first; });
+  // Merge the surviving old entries with the new ones, both sorted.
+  size_t f = 0;
+  for (size_t k = 0; k <= keys_.size(); ++k) {
+    while (f < fresh_.size() && (k == keys_.size() || fresh_[f].first < keys_[k])) {
+      POLYDEM_VERIFY(f == 0 || fresh_[f - 1].first < fresh_[f].first, "a contact was updated twice in one step");
+      keys.push_back(fresh_[f].first);
+      states.push_back(fresh_[f++].second);
+    }
+    if (k < keys_.size() && alive_[k]) {
+      keys.push_back(keys_[k]);
+      states.push_back(states_[k]);
+    }
+  }
+  keys_ = std::move(keys);
+  states_ = std::move(states);
+  alive_.assign(keys_.size(), 0);
+  fresh_.clear();
+}
+
+} // namespace polydem::interactions

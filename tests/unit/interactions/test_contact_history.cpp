@@ -1,0 +1,93 @@
+// ContactHistory: created at first touch, kept while detected, dropped when the contact ends,
+// independent of the visiting order; checked against a std::map model on random sequences.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <random>
+
+#include "polydem/core/error.hpp"
+#include "polydem/interactions/contact_history.hpp"
+
+using namespace polydem;
+using namespace polydem::interactions;
+
+namespace {
+
+ContactKey key(Gid a, Gid b, int fa = 0, int fb = 0) { return {a, b, 0, 2, fa, fb}; }
+
+TEST(ContactHistory, CreatedAtFirstTouchKeptWhileDetectedDroppedWhenEnded) {
+  ContactHistory h;
+  h.begin_step();
+  EXPECT_EQ(h.state(key(1, 2)).age, 0);
+  h.update(key(1, 2), {{1, 0, 0}, 1});
+  h.end_step();
+  ASSERT_EQ(h.size(), 1);
+  h.begin_step();
+  ContactState s = h.state(key(1, 2));
+  EXPECT_EQ(s.tangential_force.x, 1);
+  s.age += 1;
+  h.update(key(1, 2), s);
+  h.end_step();
+  EXPECT_EQ(h.state(key(1, 2)).age, 2);
+  h.begin_step(); // not detected: the contact ended
+  h.end_step();
+  EXPECT_EQ(h.size(), 0);
+  EXPECT_EQ(h.state(key(1, 2)).tangential_force.x, 0);
+}
+
+TEST(ContactHistory, StorageDoesNotDependOnTheVisitingOrder) {
+  std::vector<ContactKey> ks;
+  for (Gid a = 0; a < 20; ++a) ks.push_back(key(a, a + 5, static_cast<int>(a % 3), 1));
+  ContactHistory h1, h2;
+  std::mt19937 rng(1);
+  for (int step = 0; step < 3; ++step) {
+    h1.begin_step();
+    h2.begin_step();
+    auto shuffled = ks;
+    std::shuffle(shuffled.begin(), shuffled.end(), rng);
+    for (const auto &k : ks) h1.update(k, {{Real(k.gid_a), 0, 0}, step});
+    for (const auto &k : shuffled) h2.update(k, {{Real(k.gid_a), 0, 0}, step});
+    h1.end_step();
+    h2.end_step();
+  }
+  EXPECT_EQ(h1.keys(), h2.keys());
+  EXPECT_TRUE(std::is_sorted(h1.keys().begin(), h1.keys().end()));
+}
+
+TEST(ContactHistory, MatchesAMapModelOnRandomContactSequences) {
+  ContactHistory h;
+  std::map<ContactKey, ContactState> model;
+  std::mt19937 rng(7);
+  for (int step = 0; step < 200; ++step) {
+    h.begin_step();
+    std::map<ContactKey, ContactState> next;
+    for (Gid a = 0; a < 30; ++a)
+      if (rng() % 3 == 0) {
+        const ContactKey k = key(a, a + 1 + static_cast<Gid>(rng() % 4), static_cast<int>(rng() % 2));
+        if (next.count(k)) continue;
+        ContactState s = h.state(k);
+        const auto it = model.find(k);
+        EXPECT_EQ(s.age, it == model.end() ? 0 : it->second.age);
+        s.age += 1;
+        s.tangential_force.y = static_cast<Real>(step);
+        h.update(k, s);
+        next[k] = s;
+      }
+    h.end_step();
+    model = next;
+    ASSERT_EQ(h.size(), static_cast<int>(model.size()));
+  }
+}
+
+TEST(ContactHistory, RejectsBadKeysAndDoubleUpdates) {
+  ContactHistory h;
+  h.begin_step();
+  EXPECT_THROW(h.update(key(3, 2), {}), Error);
+  h.update(key(1, 2), {});
+  h.update(key(1, 2), {});
+  EXPECT_THROW(h.end_step(), Error);
+}
+
+} // namespace
