@@ -1,0 +1,1 @@
+polydem_module(io DEPS polydem::core tomlplusplus::tomlplusplus)
