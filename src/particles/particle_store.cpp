@@ -40,49 +40,31 @@ int ParticleStore::packed_width() {
   return w;
 }
 
+template <class Store, class F> void ParticleStore::each_field(Store &s, F &&f) {
+  f(s.gid, &Particle::gid);
+  f(s.shape, &Particle::shape);
+  f(s.scale, &Particle::scale);
+  f(s.mass, &Particle::mass);
+  f(s.inertia, &Particle::inertia);
+  f(s.x, &Particle::x);
+  f(s.q, &Particle::q);
+  f(s.v, &Particle::v);
+  f(s.omega, &Particle::omega);
+  f(s.force, &Particle::force);
+  f(s.torque, &Particle::torque);
+  f(s.flags, &Particle::flags);
+}
+
 void ParticleStore::push(const Particle &p) {
-  gid.push_back(p.gid);
-  shape.push_back(p.shape);
-  scale.push_back(p.scale);
-  mass.push_back(p.mass);
-  inertia.push_back(p.inertia);
-  x.push_back(p.x);
-  q.push_back(p.q);
-  v.push_back(p.v);
-  omega.push_back(p.omega);
-  force.push_back(p.force);
-  torque.push_back(p.torque);
-  flags.push_back(p.flags);
+  each_field(*this, [&](auto &field, auto member) { field.push_back(p.*member); });
 }
 
 void ParticleStore::set(int i, const Particle &p) {
-  gid[i] = p.gid;
-  shape[i] = p.shape;
-  scale[i] = p.scale;
-  mass[i] = p.mass;
-  inertia[i] = p.inertia;
-  x[i] = p.x;
-  q[i] = p.q;
-  v[i] = p.v;
-  omega[i] = p.omega;
-  force[i] = p.force;
-  torque[i] = p.torque;
-  flags[i] = p.flags;
+  each_field(*this, [&](auto &field, auto member) { field[i] = p.*member; });
 }
 
 void ParticleStore::pop() {
-  gid.pop_back();
-  shape.pop_back();
-  scale.pop_back();
-  mass.pop_back();
-  inertia.pop_back();
-  x.pop_back();
-  q.pop_back();
-  v.pop_back();
-  omega.pop_back();
-  force.pop_back();
-  torque.pop_back();
-  flags.pop_back();
+  each_field(*this, [](auto &field, auto) { field.pop_back(); });
 }
 
 void ParticleStore::add_owned(const Particle &p) {
@@ -117,7 +99,9 @@ int ParticleStore::index_of(Gid g) const {
 }
 
 Particle ParticleStore::get(int i) const {
-  return {gid[i], shape[i], scale[i], mass[i], inertia[i], x[i], q[i], v[i], omega[i], force[i], torque[i], flags[i]};
+  Particle p;
+  each_field(*this, [&](const auto &field, auto member) { p.*member = field[i]; });
+  return p;
 }
 
 void ParticleStore::pack(int i, std::vector<Real> &out) const {

@@ -69,6 +69,8 @@ public:
   std::vector<std::uint32_t> flags;
 
 private:
+  /// Calls f(field vector, matching Particle member pointer) for every field, in registry order.
+  template <class Store, class F> static void each_field(Store &s, F &&f);
   void push(const Particle &p);
   void set(int index, const Particle &p);
   void pop();
