@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libmetis-dev libgtest-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev libqhull-dev voro++-dev
   libfmt-dev librandom123-dev
-  python3
+  python3 python3-h5py python3-numpy python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

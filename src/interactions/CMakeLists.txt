@@ -1,1 +1,1 @@
-polydem_module(interactions DEPS polydem::core)
+polydem_module(interactions DEPS polydem::core polydem::contact polydem::laws)

@@ -10,8 +10,9 @@ namespace polydem::particles {
 
 namespace {
 
-constexpr std::array<ParticleStore::FieldInfo, 12> kFields{{{"gid", 1},
+constexpr std::array<ParticleStore::FieldInfo, 14> kFields{{{"gid", 1},
                                                             {"shape", 1},
+                                                            {"material", 1},
                                                             {"scale", 1},
                                                             {"mass", 1},
                                                             {"inertia", 3},
@@ -21,7 +22,8 @@ constexpr std::array<ParticleStore::FieldInfo, 12> kFields{{{"gid", 1},
                                                             {"angular_velocity", 3},
                                                             {"force", 3},
                                                             {"torque", 3},
-                                                            {"flags", 1}}};
+                                                            {"flags", 1},
+                                                            {"image", 3}}};
 
 void put(std::vector<Real> &out, const Vec3 &a) { out.insert(out.end(), {a.x, a.y, a.z}); }
 Vec3 take3(std::span<const Real> in, size_t &k) {
@@ -43,6 +45,7 @@ int ParticleStore::packed_width() {
 template <class Store, class F> void ParticleStore::each_field(Store &s, F &&f) {
   f(s.gid, &Particle::gid);
   f(s.shape, &Particle::shape);
+  f(s.material, &Particle::material);
   f(s.scale, &Particle::scale);
   f(s.mass, &Particle::mass);
   f(s.inertia, &Particle::inertia);
@@ -53,6 +56,7 @@ template <class Store, class F> void ParticleStore::each_field(Store &s, F &&f) 
   f(s.force, &Particle::force);
   f(s.torque, &Particle::torque);
   f(s.flags, &Particle::flags);
+  f(s.image, &Particle::image);
 }
 
 void ParticleStore::push(const Particle &p) {
@@ -106,7 +110,8 @@ Particle ParticleStore::get(int i) const {
 
 void ParticleStore::pack(int i, std::vector<Real> &out) const {
   // Integers travel exactly as Reals below 2^53.
-  out.insert(out.end(), {static_cast<Real>(gid[i]), static_cast<Real>(shape[i]), scale[i], mass[i]});
+  out.insert(out.end(), {static_cast<Real>(gid[i]), static_cast<Real>(shape[i]), static_cast<Real>(material[i]),
+                         scale[i], mass[i]});
   put(out, inertia[i]);
   put(out, x[i]);
   out.insert(out.end(), {q[i].w, q[i].x, q[i].y, q[i].z});
@@ -115,6 +120,7 @@ void ParticleStore::pack(int i, std::vector<Real> &out) const {
   put(out, force[i]);
   put(out, torque[i]);
   out.push_back(static_cast<Real>(flags[i]));
+  for (const std::int8_t k : image[i]) out.push_back(k);
 }
 
 Particle ParticleStore::unpack(std::span<const Real> in) {
@@ -123,6 +129,7 @@ Particle ParticleStore::unpack(std::span<const Real> in) {
   size_t k = 0;
   p.gid = static_cast<Gid>(in[k++]);
   p.shape = static_cast<int>(in[k++]);
+  p.material = static_cast<int>(in[k++]);
   p.scale = in[k++];
   p.mass = in[k++];
   p.inertia = take3(in, k);
@@ -134,6 +141,7 @@ Particle ParticleStore::unpack(std::span<const Real> in) {
   p.force = take3(in, k);
   p.torque = take3(in, k);
   p.flags = static_cast<std::uint32_t>(in[k++]);
+  for (std::int8_t &c : p.image) c = static_cast<std::int8_t>(in[k++]);
   return p;
 }
 

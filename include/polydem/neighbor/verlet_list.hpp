@@ -16,7 +16,7 @@
 #include <span>
 #include <vector>
 
-#include "polydem/core/vec3.hpp"
+#include "polydem/core/box.hpp"
 
 namespace polydem::neighbor {
 
@@ -25,11 +25,7 @@ namespace polydem::neighbor {
 /// rebuild criterion (displacement > ε/2) is what keeps the list complete.
 Real skin_from_velocity(Real safety, Real v_max, Real dt, int steps_between_builds);
 
-/// The simulation box: [lo, hi) per axis; periodic axes wrap.
-struct Box {
-  Vec3 lo{0, 0, 0}, hi{1, 1, 1};
-  std::array<bool, 3> periodic{false, false, false};
-};
+using polydem::Box;
 
 struct NeighborPair {
   int i, j;                         ///< i < j

@@ -9,6 +9,7 @@
 // The field registry lists every per-particle field with its width in Reals, in a fixed order:
 // pack()/unpack() move whole particles (migration, halos, checkpoints) through it.
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -20,15 +21,20 @@
 namespace polydem::particles {
 
 /// One particle's state as a value (for building stores and tests; not the hot path).
+/// Integer periodic image offset k: a ghost that is a periodic image stands at x + k·L (its owner's
+/// unshifted x); owned particles have k = 0 (DESIGN.md §4).
+using Image = std::array<std::int8_t, 3>;
+
 struct Particle {
   Gid gid = 0;
-  int shape = 0;
+  int shape = 0, material = 0;
   Real scale = 1, mass = 0;
   Vec3 inertia{0, 0, 0}; ///< principal moments (kg·m²)
   Vec3 x{0, 0, 0};
   Quat q = Quat::identity();
   Vec3 v{0, 0, 0}, omega{0, 0, 0}, force{0, 0, 0}, torque{0, 0, 0};
   std::uint32_t flags = 0;
+  Image image{0, 0, 0};
 };
 
 class ParticleStore {
@@ -61,12 +67,13 @@ public:
 
   // SoA fields (public, as in a struct of arrays; sizes always equal size()).
   std::vector<Gid> gid;
-  std::vector<int> shape;
+  std::vector<int> shape, material;
   std::vector<Real> scale, mass;
   std::vector<Vec3> inertia, x;
   std::vector<Quat> q;
   std::vector<Vec3> v, omega, force, torque;
   std::vector<std::uint32_t> flags;
+  std::vector<Image> image;
 
 private:
   /// Calls f(field vector, matching Particle member pointer) for every field, in registry order.

@@ -25,6 +25,8 @@ Particle make(Gid g) {
   p.force = {0.5, 0.25, 0.125};
   p.torque = {9, 8, 7};
   p.flags = static_cast<std::uint32_t>(g * 3);
+  p.material = static_cast<int>(g % 3);
+  p.image = {static_cast<std::int8_t>(g % 3 - 1), 0, -1};
   return p;
 }
 
@@ -42,6 +44,8 @@ void expect_same(const Particle &a, const Particle &b) {
   EXPECT_EQ(a.force, b.force);
   EXPECT_EQ(a.torque, b.torque);
   EXPECT_EQ(a.flags, b.flags);
+  EXPECT_EQ(a.material, b.material);
+  EXPECT_EQ(a.image, b.image);
 }
 
 TEST(ParticleStore, OwnedComeFirstThenGhosts) {

@@ -1,0 +1,125 @@
+#pragma once
+// RunConfig: a `polydem run` deck as typed values (docs/input.md documents every key). The reader
+// checks types, ranges, unknown keys and names that refer to each other (a particle's shape and
+// material must exist); geometric checks that need the built shapes (overlapping explicit
+// particles, particles outside the domain) are the simulation set-up's, which reports them with the
+// particle's `where`. All values SI.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "polydem/core/quat.hpp"
+#include "polydem/laws/material.hpp"
+
+namespace polydem::io {
+
+enum class ShapeKind { Sphere, Box, Tetrahedron, Octahedron, Icosahedron, Points, Voronoi };
+
+struct ShapeSpec {
+  std::string name;
+  ShapeKind kind = ShapeKind::Sphere;
+  Real radius = 0;          ///< dilation radius r (m); a sphere's radius; for voronoi: see radius_fraction
+  Vec3 size{0, 0, 0};       ///< box: edge lengths of the core along x, y, z (m)
+  Real edge = 0;            ///< tetrahedron / octahedron / icosahedron: core edge length (m)
+  std::vector<Vec3> points; ///< points: the core is their convex hull (m)
+  // voronoi: `count` stones of equivalent diameter `diameter`, dilated by radius_fraction · diameter.
+  int count = 0;
+  std::uint64_t seed = 1;
+  Real diameter = 0;
+  Real radius_fraction = 0.05;
+  std::string where; ///< "file:line:col: shapes.name" for messages
+};
+
+/// How a body moves.
+enum class Motion {
+  Free,     ///< integrated from forces and torques
+  Fixed,    ///< never moves
+  Velocity, ///< moves with its prescribed (constant) velocity and angular velocity
+  Axis      ///< translates along `axis` only (force component along it), no rotation
+};
+
+struct ParticleSpec {
+  std::string shape, material;
+  Vec3 position{0, 0, 0};
+  Quat orientation = Quat::identity(); ///< body (principal) frame -> world
+  Vec3 velocity{0, 0, 0}, angular_velocity{0, 0, 0};
+  Motion motion = Motion::Free;
+  Vec3 axis{0, 0, 1}; ///< Motion::Axis: unit
+  std::string where;
+};
+
+/// `count` particles on a lattice filling the box [lo, hi], random orientations and velocities
+/// (|v| uniform in [0, speed], direction uniform), from a Philox stream keyed by (seed, gid).
+/// A voronoi shape name cycles through its stones.
+struct GenerateSpec {
+  std::string shape, material;
+  int count = 0;
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};
+  std::uint64_t seed = 1;
+  Real speed = 0;
+  std::string where;
+};
+
+/// Infinite plane {x : normal·(x − point) ≥ 0 inside}, optionally moving with a constant velocity.
+struct WallSpec {
+  std::string name, material;
+  Vec3 point{0, 0, 0}, normal{0, 0, 1}; ///< normal unit (the reader normalises it)
+  Vec3 velocity{0, 0, 0};
+  std::string where;
+};
+
+/// Explicit laws for a pair of materials instead of the mixing rules.
+struct PairOverride {
+  std::string a, b;
+  Real friction = -1, restitution = -1; ///< < 0: from the mixing rule
+  std::string where;
+};
+
+struct DomainSpec {
+  Vec3 lo{0, 0, 0}, hi{1, 1, 1};
+  std::array<bool, 3> periodic{false, false, false};
+};
+
+struct TimeSpec {
+  Real dt = 0;          ///< explicit step (s); 0 when dt_fraction is given
+  Real dt_fraction = 0; ///< step as a fraction of the critical step; 0 when dt is given
+  Real end_time = 0;    ///< s; 0 when steps is given
+  std::int64_t steps = 0;
+};
+
+struct ContactSpec {
+  Real skin = 0; ///< Verlet skin ε (m); 0: skin_fraction of the smallest bounding radius
+  Real skin_fraction = 0.2;
+  Real parallel_tol = 1e-2; ///< detector's angular tolerance (rad)
+  bool reference_detector = false;
+};
+
+struct OutputSpec {
+  std::int64_t every_steps = 0; ///< series cadence in steps (1 = every step); 0 when every_time is given
+  Real every_time = 0;          ///< series cadence in simulated seconds
+  std::vector<Gid> probes;      ///< gids whose state the series records
+  Real thermo_seconds = 2;      ///< wall-clock seconds between thermo lines
+};
+
+struct RunConfig {
+  std::string file;     ///< the deck's path
+  std::string resolved; ///< the resolved deck (after --set overrides) as TOML text
+  std::vector<laws::Material> materials;
+  std::vector<PairOverride> pairs;
+  std::vector<ShapeSpec> shapes;
+  std::vector<ParticleSpec> particles; ///< explicit, gids 0, 1, ... in deck order
+  std::vector<GenerateSpec> generate;  ///< after the explicit ones, gids continuing
+  std::vector<WallSpec> walls;
+  DomainSpec domain;
+  Vec3 gravity{0, 0, 0};
+  TimeSpec time;
+  ContactSpec contact;
+  OutputSpec output;
+};
+
+/// Reads a deck; throws polydem::Error naming file:line:col, the key and what was expected.
+RunConfig read_run_config(const std::string &file, const std::vector<std::string> &overrides = {});
+
+} // namespace polydem::io

@@ -1,0 +1,171 @@
+#pragma once
+// World: the serial time-stepping engine (DESIGN.md §5). It owns the shape templates, materials,
+// walls, the particle store (owned particles then their periodic images as ghosts), the Verlet
+// list, the narrow phase's per-pair caches and the contact history, and advances them by
+// velocity Verlet:
+//   integrate_first_half → move walls → [rebuild? wrap, images, neighbour list] | refresh images
+//   → narrow phase → contact laws → force assembly (canonical order) → integrate_second_half
+// Each phase is timed (times()). Pairs are identified by gids and computed in the frame of the
+// lower-gid body from unshifted coordinates plus integer image offsets; each particle's force is
+// summed in a canonical order — gravity, then its pairs by partner gid (each pair's contacts in the
+// detector's canonical order), then walls by index — so results do not depend on storage order.
+// A step that finds a NaN or an overlap δ > r (r the pair's smaller dilation radius) throws
+// Unstable naming the step, the gids and the values; the state is then that of the failed step.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "polydem/contact/detector.hpp"
+#include "polydem/contact/packed_core.hpp"
+#include "polydem/contact/wall_detector.hpp"
+#include "polydem/core/box.hpp"
+#include "polydem/core/error.hpp"
+#include "polydem/geometry/shape_template.hpp"
+#include "polydem/integration/motion.hpp"
+#include "polydem/interactions/contact_history.hpp"
+#include "polydem/interactions/pair_forces.hpp"
+#include "polydem/laws/material.hpp"
+#include "polydem/neighbor/verlet_list.hpp"
+#include "polydem/particles/particle_store.hpp"
+
+namespace polydem::sim {
+
+/// The run became unstable (NaN, or an overlap beyond the dilation radius).
+class Unstable : public Error {
+public:
+  using Error::Error;
+};
+
+struct BodyInit {
+  int shape = 0, material = 0;
+  Real scale = 1;
+  Vec3 x{0, 0, 0};
+  Quat q = Quat::identity();
+  Vec3 v{0, 0, 0}, omega{0, 0, 0};
+  integration::Motion motion = integration::Motion::Free;
+  Vec3 axis{0, 0, 1}; ///< Motion::Axis only
+};
+
+struct WallInit {
+  std::string name;
+  contact::Wall plane;
+  Vec3 velocity{0, 0, 0};
+  int material = 0;
+};
+
+struct Options {
+  Real dt = 0;
+  Vec3 gravity{0, 0, 0};
+  Box box;                ///< periodic axes wrap; open axes only bound the initial check
+  Real skin = 0;          ///< Verlet skin ε (m), > 0
+  Real parallel_tol = 1e-2;
+  bool reference_detector = false;
+};
+
+enum class Phase { Integrate, Neighbour, NarrowPhase, Laws, Assembly, Count };
+const char *to_string(Phase p);
+
+class World {
+public:
+  World();
+  ~World();
+  World(const World &) = delete;
+  World &operator=(const World &) = delete;
+
+  // Set-up (before start()).
+  int add_material(const laws::Material &m);
+  /// Explicit friction / restitution for a material pair (< 0 keeps the mixing rule's value).
+  void set_pair_law(int a, int b, Real friction, Real restitution);
+  int add_shape(geometry::ShapeTemplate t);
+  Gid add_body(const BodyInit &b); ///< gids 0, 1, 2, … in call order
+  void add_wall(const WallInit &w);
+  void set_options(const Options &o);
+  /// Mixes the pair laws, checks the set-up, builds the neighbour list and computes the first forces.
+  void start();
+
+  void step();
+
+  // Observation.
+  const particles::ParticleStore &store() const { return store_; }
+  const geometry::ShapeTemplate &shape(int id) const;
+  const laws::Material &material(int id) const { return materials_[id]; }
+  const laws::PairLaw &pair_law(int a, int b) const;
+  const std::vector<WallInit> &walls() const { return walls_; }
+  const Options &options() const { return opt_; }
+  Real time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  Real kinetic_translational() const;
+  Real kinetic_rotational() const;
+  int contacts() const { return contacts_; }           ///< force-bearing contacts of the last force evaluation
+  Real max_overlap_ratio() const { return max_ratio_; } ///< max δ/r of the last force evaluation
+  std::int64_t neighbour_builds() const { return verlet_.builds(); }
+  const interactions::ContactHistory &history() const { return history_; }
+  const std::array<double, static_cast<int>(Phase::Count)> &times() const { return times_; }
+  /// The force on wall w in the last evaluation (N, on the wall).
+  Vec3 wall_force(int w) const { return wall_force_[w]; }
+
+private:
+  struct Shape;
+  struct Pair {
+    int a, b;                    ///< store indices, gid[a] < gid[b] (owned, or the owner of an image)
+    particles::Image dk;         ///< image of b minus image of a
+  };
+  void integrate_first_half();
+  void integrate_second_half();
+  bool needs_rebuild() const;
+  void rebuild();
+  void build_pairs();
+  void build_wall_candidates();
+  void build_order();
+  void narrow_phase();
+  void contact_laws();
+  void assemble();
+  void compute_forces();
+  void check_state() const;
+  contact::Pose pose(int i) const;
+  interactions::PairSetup pair_setup(int a, int b) const;
+  interactions::PairSetup wall_setup(int i, int w) const;
+  std::string overlap_diagnostic(int pair, int wall) const;
+  Real axis_mass(int i) const;
+
+  std::vector<std::unique_ptr<Shape>> shapes_;
+  std::vector<laws::Material> materials_;
+  std::vector<std::array<Real, 2>> pair_overrides_; ///< per material pair (row-major), < 0 unset
+  std::vector<laws::PairLaw> pair_laws_;
+  std::vector<WallInit> walls_;
+  std::vector<Vec3> axes_; ///< per owned particle (Motion::Axis)
+  Options opt_;
+  particles::ParticleStore store_;
+  neighbor::VerletList verlet_;
+  std::vector<Vec3> x_at_build_, wall_at_build_;
+  std::vector<int> ghost_owner_;                  ///< owned index imaged by each ghost
+  std::vector<std::array<Gid, 2>> pair_gids_;     ///< (gid_a, gid_b) of pairs_, sorted
+  contact::DetectorOptions detector_;
+  bool started_ = false;
+
+  std::vector<Pair> pairs_;
+  std::vector<contact::PairCache> caches_;
+  std::vector<int> contact_offsets_; ///< CSR of the pairs' feature contacts in contacts_
+  std::vector<contact::FeatureContact> contacts_buf_;
+  std::vector<interactions::PairResult> pair_results_;
+  std::vector<std::array<int, 2>> wall_candidates_; ///< (particle, wall), sorted
+  std::vector<int> wall_offsets_;
+  std::vector<contact::FeatureContact> wall_contacts_;
+  std::vector<interactions::PairResult> wall_results_;
+  /// Per owned particle, its pairs in partner-gid order: (pair index, +1 as A / −1 as B).
+  std::vector<int> order_offsets_;
+  std::vector<std::array<int, 2>> order_;
+  std::vector<int> wall_order_offsets_; ///< per owned particle, its range of wall_candidates_
+  std::vector<Vec3> wall_force_;
+  interactions::ContactHistory history_;
+
+  Real time_ = 0;
+  std::int64_t steps_ = 0;
+  int contacts_ = 0;
+  Real max_ratio_ = 0;
+  std::array<double, static_cast<int>(Phase::Count)> times_{};
+};
+
+} // namespace polydem::sim

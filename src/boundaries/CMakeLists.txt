@@ -1,0 +1,1 @@
+polydem_module(boundaries DEPS polydem::particles polydem::contact)

@@ -1,0 +1,104 @@
+#include "polydem/interactions/pair_forces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "face_patch.hpp"
+#include "polydem/interactions/contact_radius.hpp"
+#include "polydem/laws/damping.hpp"
+#include "polydem/laws/tangential.hpp"
+
+namespace polydem::interactions {
+
+namespace {
+
+using contact::FeatureContact;
+
+/// Velocity of B's surface point minus A's at a contact (m/s).
+Vec3 relative_velocity(const PairSetup &s, const Vec3 &lever_a, const Vec3 &lever_b) {
+  return (s.b.v + cross(s.b.omega, lever_b)) - (s.a.v + cross(s.a.omega, lever_a));
+}
+
+Real smallest_radius(const PairSetup &s) {
+  if (s.rho_a > 0 && s.rho_b > 0) return std::min(s.rho_a, s.rho_b);
+  return std::max(s.rho_a, s.rho_b);
+}
+
+ContactKey key_of(const PairSetup &s, contact::FeatureKind ka, int ia, contact::FeatureKind kb, int ib) {
+  return {s.gid_a, s.gid_b, static_cast<std::uint8_t>(ka), static_cast<std::uint8_t>(kb), ia, ib};
+}
+
+/// The tangential force at a point, from the stored one; stores the new state.
+Vec3 tangential(const PairSetup &s, ContactHistory &history, const ContactKey &key, const Vec3 &n, const Vec3 &v_rel,
+                Real normal_force, Real contact_radius) {
+  ContactState st = history.state(key);
+  const Real k_t = laws::mindlin_stiffness_effective(s.law->g_star, s.law->e_star, normal_force, contact_radius);
+  const laws::TangentialUpdate u =
+      laws::update_tangential(st.tangential_force, n, -v_rel, k_t, s.dt, s.law->friction, normal_force);
+  st.tangential_force = u.force;
+  ++st.age;
+  history.update(key, st);
+  return u.force;
+}
+
+void apply(PairResult &out, const Vec3 &force_a, const Vec3 &lever_a, const Vec3 &lever_b) {
+  out.force_a += force_a;
+  out.torque_a += cross(lever_a, force_a);
+  out.torque_b -= cross(lever_b, force_a);
+}
+
+void single_contact(const FeatureContact &c, const PairSetup &s, ContactHistory &history, PairResult &out) {
+  const Real r_c = contact_radius(c.type, c.kind_a, s.rho_a, s.rho_b);
+  const Vec3 v_rel = relative_velocity(s, c.lever_a, c.lever_b);
+  const Real f_n =
+      laws::damped_hertz_force(s.law->k_hertz, r_c, s.law->beta, s.m_eff, c.overlap, -dot(v_rel, c.normal));
+  const Vec3 f_t = tangential(s, history, key_of(s, c.kind_a, c.id_a, c.kind_b, c.id_b), c.normal, v_rel, f_n, r_c);
+  apply(out, -f_n * c.normal + f_t, c.lever_a, c.lever_b);
+}
+
+void face_face_contact(std::span<const FeatureContact> contacts, const PairSetup &s, ContactHistory &history,
+                       PairResult &out) {
+  FacePatch patch;
+  make_face_patch(contacts, patch);
+  const Real r_c = std::max(2 * smallest_radius(s), std::sqrt(patch.area / std::numbers::pi_v<Real>));
+  Real f_total = 0;
+  for (int k = 0; k < patch.n; ++k) {
+    const FeatureContact &c = contacts[patch.index[k]];
+    const Vec3 v_rel = relative_velocity(s, c.lever_a, c.lever_b);
+    const Real f = patch.weight[k] * laws::damped_hertz_force(s.law->k_hertz, r_c, s.law->beta, s.m_eff, c.overlap,
+                                                              -dot(v_rel, c.normal));
+    f_total += f;
+    apply(out, -f * c.normal, c.lever_a, c.lever_b);
+  }
+  const FeatureContact &c0 = contacts[patch.index[0]];
+  const Vec3 v_rel = relative_velocity(s, patch.lever_a, patch.lever_b);
+  const ContactKey key = key_of(s, contact::FeatureKind::Face, c0.face_a, contact::FeatureKind::Face, c0.face_b);
+  apply(out, tangential(s, history, key, patch.normal, v_rel, f_total, r_c), patch.lever_a, patch.lever_b);
+}
+
+} // namespace
+
+void pair_forces(std::span<const FeatureContact> contacts, const PairSetup &s, ContactHistory &history,
+                 PairResult &out) {
+  out = PairResult{};
+  bool patch_done = false;
+  for (int k = 0; k < static_cast<int>(contacts.size()); ++k) {
+    const FeatureContact &c = contacts[k];
+    const Real ratio = c.overlap / s.overlap_scale;
+    if (!(ratio <= out.max_overlap_ratio)) { // also catches NaN
+      out.max_overlap_ratio = ratio;
+      out.worst = k;
+    }
+    if (!c.face_face) {
+      single_contact(c, s, history, out);
+      ++out.contacts;
+    } else if (!patch_done) {
+      face_face_contact(contacts, s, history, out);
+      patch_done = true;
+      ++out.contacts;
+    }
+  }
+}
+
+} // namespace polydem::interactions

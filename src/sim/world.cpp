@@ -1,0 +1,199 @@
+#include "polydem/sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "polydem/boundaries/periodic_images.hpp"
+#include "polydem/core/timer.hpp"
+#include "polydem/laws/damping.hpp"
+#include "world_shape.hpp"
+
+namespace polydem::sim {
+
+const char *to_string(Phase p) {
+  switch (p) {
+  case Phase::Integrate:
+    return "integrate";
+  case Phase::Neighbour:
+    return "neighbour";
+  case Phase::NarrowPhase:
+    return "narrow phase";
+  case Phase::Laws:
+    return "contact laws";
+  case Phase::Assembly:
+    return "assembly";
+  case Phase::Count:
+    break;
+  }
+  return "?";
+}
+
+World::World() = default;
+World::~World() = default;
+
+int World::add_material(const laws::Material &m) {
+  POLYDEM_VERIFY(!started_, "World::add_material after start()");
+  laws::validate(m);
+  materials_.push_back(m);
+  return static_cast<int>(materials_.size()) - 1;
+}
+
+void World::set_pair_law(int a, int b, Real friction, Real restitution) {
+  const int n = static_cast<int>(materials_.size());
+  POLYDEM_VERIFY(a >= 0 && a < n && b >= 0 && b < n, "World::set_pair_law: no such material");
+  pair_overrides_.resize(static_cast<size_t>(n) * n, {-1, -1});
+  pair_overrides_[a * n + b] = pair_overrides_[b * n + a] = {friction, restitution};
+}
+
+int World::add_shape(geometry::ShapeTemplate t) {
+  POLYDEM_VERIFY(t.radius > 0, fmt::format("shape '{}': the dilation radius must be > 0 for dynamics, got {}",
+                                           t.name, t.radius));
+  shapes_.push_back(std::make_unique<Shape>(std::move(t)));
+  return static_cast<int>(shapes_.size()) - 1;
+}
+
+const geometry::ShapeTemplate &World::shape(int id) const { return shapes_[id]->tmpl; }
+
+Gid World::add_body(const BodyInit &b) {
+  POLYDEM_VERIFY(!started_, "World::add_body after start()");
+  POLYDEM_VERIFY(b.shape >= 0 && b.shape < static_cast<int>(shapes_.size()),
+                 fmt::format("add_body: no shape {}", b.shape));
+  POLYDEM_VERIFY(b.material >= 0 && b.material < static_cast<int>(materials_.size()),
+                 fmt::format("add_body: no material {}", b.material));
+  POLYDEM_VERIFY(b.scale > 0, fmt::format("add_body: scale must be > 0, got {}", b.scale));
+  const geometry::ShapeTemplate &t = shapes_[b.shape]->tmpl;
+  const Real rho = materials_[b.material].density, s = b.scale;
+  particles::Particle p;
+  p.gid = store_.n_owned();
+  p.shape = b.shape;
+  p.material = b.material;
+  p.scale = s;
+  p.mass = rho * t.mass.volume * s * s * s;
+  p.inertia = (rho * s * s * s * s * s) * t.principal_moments;
+  p.x = b.x;
+  p.q = normalized(b.q);
+  p.v = b.v;
+  p.omega = b.omega;
+  p.flags = integration::with_motion(0, b.motion);
+  const Vec3 axis = normalized(b.axis);
+  if (b.motion == integration::Motion::Axis) {
+    POLYDEM_VERIFY(norm(b.axis) > 0, "add_body: motion along an axis needs a non-zero axis");
+    p.v = dot(p.v, axis) * axis;
+    p.omega = {0, 0, 0};
+  }
+  if (b.motion == integration::Motion::Fixed) p.v = p.omega = {0, 0, 0};
+  store_.add_owned(p);
+  axes_.push_back(axis);
+  return p.gid;
+}
+
+void World::add_wall(const WallInit &w) {
+  POLYDEM_VERIFY(!started_, "World::add_wall after start()");
+  WallInit c = w;
+  c.plane.normal = normalized(w.plane.normal);
+  POLYDEM_VERIFY(norm(w.plane.normal) > 0, fmt::format("wall '{}': the normal must be non-zero", w.name));
+  walls_.push_back(c);
+}
+
+void World::set_options(const Options &o) {
+  POLYDEM_VERIFY(!started_, "World::set_options after start()");
+  POLYDEM_VERIFY(o.dt > 0 && std::isfinite(o.dt), fmt::format("time step must be > 0, got {}", o.dt));
+  POLYDEM_VERIFY(o.skin > 0 && std::isfinite(o.skin), fmt::format("Verlet skin must be > 0, got {}", o.skin));
+  opt_ = o;
+  detector_ = contact::DetectorOptions(o.parallel_tol);
+}
+
+const laws::PairLaw &World::pair_law(int a, int b) const {
+  return pair_laws_[a * static_cast<int>(materials_.size()) + b];
+}
+
+void World::start() {
+  POLYDEM_VERIFY(!started_, "World::start called twice");
+  POLYDEM_VERIFY(opt_.dt > 0, "World::start: set_options() first");
+  const int n = static_cast<int>(materials_.size());
+  pair_overrides_.resize(static_cast<size_t>(n) * n, {-1, -1});
+  pair_laws_.resize(static_cast<size_t>(n) * n);
+  for (int a = 0; a < n; ++a)
+    for (int b = a; b < n; ++b) {
+      laws::PairLaw law = laws::mix(materials_[a], materials_[b]);
+      const auto [mu, e] = pair_overrides_[a * n + b];
+      if (mu >= 0) law.friction = mu;
+      if (e >= 0) {
+        law.restitution = e;
+        law.beta = laws::restitution_damping(e);
+      }
+      pair_laws_[a * n + b] = pair_laws_[b * n + a] = law;
+    }
+  started_ = true;
+  wall_force_.assign(walls_.size(), {0, 0, 0});
+  rebuild();
+  compute_forces();
+  check_state();
+}
+
+void World::step() {
+  POLYDEM_VERIFY(started_, "World::step before start()");
+  Stopwatch clock;
+  integrate_first_half();
+  for (WallInit &w : walls_) w.plane.point += opt_.dt * w.velocity;
+  time_ += opt_.dt;
+  ++steps_;
+  times_[static_cast<int>(Phase::Integrate)] += clock.lap();
+  if (needs_rebuild())
+    rebuild();
+  else
+    boundaries::refresh_images(store_, ghost_owner_);
+  times_[static_cast<int>(Phase::Neighbour)] += clock.lap();
+  compute_forces();
+  clock.lap();
+  integrate_second_half();
+  check_state();
+  times_[static_cast<int>(Phase::Integrate)] += clock.lap();
+}
+
+void World::compute_forces() {
+  Stopwatch clock;
+  narrow_phase();
+  times_[static_cast<int>(Phase::NarrowPhase)] += clock.lap();
+  contact_laws();
+  times_[static_cast<int>(Phase::Laws)] += clock.lap();
+  assemble();
+  times_[static_cast<int>(Phase::Assembly)] += clock.lap();
+}
+
+Real World::kinetic_translational() const {
+  Real e = 0;
+  for (int i = 0; i < store_.n_owned(); ++i)
+    if (integration::motion_of(store_.flags[i]) != integration::Motion::Fixed)
+      e += Real(0.5) * store_.mass[i] * norm2(store_.v[i]);
+  return e;
+}
+
+Real World::kinetic_rotational() const {
+  Real e = 0;
+  for (int i = 0; i < store_.n_owned(); ++i) {
+    const Vec3 w = rotate_inv(store_.q[i], store_.omega[i]), in = store_.inertia[i];
+    e += Real(0.5) * (in.x * w.x * w.x + in.y * w.y * w.y + in.z * w.z * w.z);
+  }
+  return e;
+}
+
+void World::check_state() const {
+  for (int i = 0; i < store_.n_owned(); ++i) {
+    const Vec3 x = store_.x[i], v = store_.v[i], w = store_.omega[i];
+    const bool finite = std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z + w.x + w.y + w.z);
+    if (!finite)
+      throw Unstable(fmt::format("unstable at step {} (t = {:.6g} s): particle gid {} has x = ({}, {}, {}), "
+                                 "v = ({}, {}, {}), omega = ({}, {}, {}); reduce the time step",
+                                 steps_, time_, store_.gid[i], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y, w.z));
+    for (int a = 0; a < 3; ++a)
+      if (!opt_.box.periodic[a] && (x[a] < opt_.box.lo[a] || x[a] >= opt_.box.hi[a]))
+        throw Unstable(fmt::format("particle gid {} left the domain at step {} (t = {:.6g} s): {} = {} outside "
+                                   "[{}, {}) on a non-periodic axis; add a wall or enlarge the domain",
+                                   store_.gid[i], steps_, time_, "xyz"[a], x[a], opt_.box.lo[a], opt_.box.hi[a]));
+  }
+}
+
+} // namespace polydem::sim

@@ -1,0 +1,185 @@
+// The World's force phases: narrow phase (feature contacts per pair and per wall candidate),
+// contact laws (pair totals, history) and the assembly of each particle's force and torque in the
+// canonical order (world.hpp).
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "polydem/sim/world.hpp"
+#include "world_shape.hpp"
+
+namespace polydem::sim {
+
+namespace {
+
+using integration::Motion;
+
+bool is_inertial(std::uint32_t flags) {
+  const Motion m = integration::motion_of(flags);
+  return m == Motion::Free || m == Motion::Axis;
+}
+
+void append(std::vector<contact::FeatureContact> &all, const contact::ContactBuffer &buf) {
+  all.insert(all.end(), buf.contacts, buf.contacts + buf.count);
+}
+
+} // namespace
+
+contact::Pose World::pose(int i) const { return {store_.x[i], store_.q[i], store_.scale[i]}; }
+
+void World::narrow_phase() {
+  contact::FeatureContact scratch[contact::kMaxPairContacts];
+  contact::ContactBuffer buf{scratch, contact::kMaxPairContacts, 0, contact::DetectStatus::Ok};
+  contacts_buf_.clear();
+  contact_offsets_.assign(1, 0);
+  for (size_t p = 0; p < pairs_.size(); ++p) {
+    const auto [a, b, dk] = pairs_[p];
+    // B relative to A from unshifted coordinates plus the integer image offset (DESIGN.md §4).
+    const contact::Pose pa{{0, 0, 0}, store_.q[a], store_.scale[a]};
+    const contact::Pose pb{(store_.x[b] - store_.x[a]) + opt_.box.shift(dk), store_.q[b], store_.scale[b]};
+    const contact::CoreView &va = shapes_[store_.shape[a]]->view, &vb = shapes_[store_.shape[b]]->view;
+    if (opt_.reference_detector)
+      contact::detect_reference(va, pa, vb, pb, detector_, buf);
+    else
+      contact::detect_fast(va, pa, vb, pb, detector_, caches_[p], buf);
+    if (buf.status == contact::DetectStatus::CoresIntersect)
+      throw Unstable(fmt::format("unstable at step {} (t = {:.6g} s): the cores of particles gid {} and {} "
+                                 "intersect (overlap beyond both dilation radii); reduce the time step",
+                                 steps_, time_, store_.gid[a], store_.gid[b]));
+    POLYDEM_VERIFY(buf.status == contact::DetectStatus::Ok,
+                   fmt::format("particles gid {} and {}: more than {} feature contacts", store_.gid[a],
+                               store_.gid[b], contact::kMaxPairContacts));
+    append(contacts_buf_, buf);
+    contact_offsets_.push_back(static_cast<int>(contacts_buf_.size()));
+  }
+  wall_contacts_.clear();
+  wall_offsets_.assign(1, 0);
+  for (const auto &[i, w] : wall_candidates_) {
+    contact::detect_wall(shapes_[store_.shape[i]]->view, pose(i), walls_[w].plane, detector_, buf);
+    if (buf.status == contact::DetectStatus::CoresIntersect)
+      throw Unstable(fmt::format("unstable at step {} (t = {:.6g} s): particle gid {} passed through wall '{}'; "
+                                 "reduce the time step",
+                                 steps_, time_, store_.gid[i], walls_[w].name));
+    append(wall_contacts_, buf);
+    wall_offsets_.push_back(static_cast<int>(wall_contacts_.size()));
+  }
+}
+
+interactions::PairSetup World::pair_setup(int a, int b) const {
+  interactions::PairSetup s;
+  s.law = &pair_law(store_.material[a], store_.material[b]);
+  const bool fa = is_inertial(store_.flags[a]), fb = is_inertial(store_.flags[b]);
+  const Real ma = store_.mass[a], mb = store_.mass[b];
+  s.m_eff = fa && fb ? ma * mb / (ma + mb) : (fa ? ma : (fb ? mb : Real(0)));
+  s.rho_a = store_.scale[a] * shapes_[store_.shape[a]]->tmpl.radius;
+  s.rho_b = store_.scale[b] * shapes_[store_.shape[b]]->tmpl.radius;
+  s.a = {store_.v[a], store_.omega[a]};
+  s.b = {store_.v[b], store_.omega[b]};
+  s.dt = opt_.dt;
+  s.gid_a = store_.gid[a];
+  s.gid_b = store_.gid[b];
+  s.overlap_scale = std::min(s.rho_a, s.rho_b);
+  return s;
+}
+
+void World::contact_laws() {
+  history_.begin_step();
+  contacts_ = 0;
+  max_ratio_ = 0;
+  int worst_pair = -1, worst_wall = -1; // where max δ/r is
+  pair_results_.resize(pairs_.size());
+  for (size_t p = 0; p < pairs_.size(); ++p) {
+    const std::span<const contact::FeatureContact> c(contacts_buf_.data() + contact_offsets_[p],
+                                                     contacts_buf_.data() + contact_offsets_[p + 1]);
+    interactions::PairResult &r = pair_results_[p];
+    interactions::pair_forces(c, pair_setup(pairs_[p].a, pairs_[p].b), history_, r);
+    contacts_ += r.contacts;
+    if (r.worst >= 0 && !(r.max_overlap_ratio <= max_ratio_)) max_ratio_ = r.max_overlap_ratio, worst_pair = int(p);
+  }
+  wall_results_.resize(wall_candidates_.size());
+  for (size_t k = 0; k < wall_candidates_.size(); ++k) {
+    const std::span<const contact::FeatureContact> c(wall_contacts_.data() + wall_offsets_[k],
+                                                     wall_contacts_.data() + wall_offsets_[k + 1]);
+    interactions::PairResult &r = wall_results_[k];
+    interactions::pair_forces(c, wall_setup(wall_candidates_[k][0], wall_candidates_[k][1]), history_, r);
+    contacts_ += r.contacts;
+    if (r.worst >= 0 && !(r.max_overlap_ratio <= max_ratio_))
+      max_ratio_ = r.max_overlap_ratio, worst_wall = int(k), worst_pair = -1;
+  }
+  history_.end_step();
+  if (!(max_ratio_ <= 1)) throw Unstable(overlap_diagnostic(worst_pair, worst_wall));
+}
+
+std::string World::overlap_diagnostic(int pair, int wall) const {
+  std::string what;
+  if (pair >= 0) {
+    const interactions::PairSetup s = pair_setup(pairs_[pair].a, pairs_[pair].b);
+    const contact::FeatureContact &c = contacts_buf_[contact_offsets_[pair] + pair_results_[pair].worst];
+    what = fmt::format("particles gid {} and {}: overlap {:.4g} m > dilation radius {:.4g} m", s.gid_a, s.gid_b,
+                       c.overlap, s.overlap_scale);
+  } else {
+    const auto [i, w] = wall_candidates_[wall];
+    const contact::FeatureContact &c = wall_contacts_[wall_offsets_[wall] + wall_results_[wall].worst];
+    what = fmt::format("particle gid {} on wall '{}': overlap {:.4g} m > dilation radius {:.4g} m", store_.gid[i],
+                       walls_[w].name, c.overlap, wall_setup(i, w).overlap_scale);
+  }
+  return fmt::format("unstable at step {} (t = {:.6g} s): {} (δ/r = {:.3g}); reduce the time step", steps_, time_,
+                     what, max_ratio_);
+}
+
+interactions::PairSetup World::wall_setup(int i, int w) const {
+  interactions::PairSetup s;
+  s.law = &pair_law(store_.material[i], walls_[w].material);
+  s.m_eff = is_inertial(store_.flags[i]) ? store_.mass[i] : Real(0);
+  s.rho_a = store_.scale[i] * shapes_[store_.shape[i]]->tmpl.radius;
+  s.a = {store_.v[i], store_.omega[i]};
+  s.b = {walls_[w].velocity, {0, 0, 0}};
+  s.dt = opt_.dt;
+  s.gid_a = -1 - w; // wall keys sort before every particle pair
+  s.gid_b = store_.gid[i];
+  s.overlap_scale = s.rho_a;
+  return s;
+}
+
+void World::assemble() {
+  for (int i = 0; i < store_.n_owned(); ++i) {
+    Vec3 f = is_inertial(store_.flags[i]) ? store_.mass[i] * opt_.gravity : Vec3{0, 0, 0}, t{0, 0, 0};
+    for (int k = order_offsets_[i]; k < order_offsets_[i + 1]; ++k) {
+      const auto [p, sign] = order_[k];
+      const interactions::PairResult &r = pair_results_[p];
+      if (sign > 0) {
+        f += r.force_a;
+        t += r.torque_a;
+      } else {
+        f -= r.force_a;
+        t += r.torque_b;
+      }
+    }
+    for (int k = wall_order_offsets_[i]; k < wall_order_offsets_[i + 1]; ++k) {
+      f += wall_results_[k].force_a;
+      t += wall_results_[k].torque_a;
+    }
+    store_.force[i] = f;
+    store_.torque[i] = t;
+  }
+  std::fill(wall_force_.begin(), wall_force_.end(), Vec3{0, 0, 0});
+  for (size_t k = 0; k < wall_candidates_.size(); ++k) wall_force_[wall_candidates_[k][1]] -= wall_results_[k].force_a;
+}
+
+void World::integrate_first_half() {
+  for (int i = 0; i < store_.n_owned(); ++i)
+    integration::step_first_half(integration::motion_of(store_.flags[i]),
+                                 {store_.x[i], store_.v[i], store_.omega[i], store_.q[i]}, store_.force[i],
+                                 store_.torque[i], store_.mass[i], store_.inertia[i], axes_[i], opt_.dt);
+}
+
+void World::integrate_second_half() {
+  for (int i = 0; i < store_.n_owned(); ++i)
+    integration::step_second_half(integration::motion_of(store_.flags[i]),
+                                  {store_.x[i], store_.v[i], store_.omega[i], store_.q[i]}, store_.force[i],
+                                  store_.torque[i], store_.mass[i], store_.inertia[i], axes_[i], opt_.dt);
+}
+
+} // namespace polydem::sim
