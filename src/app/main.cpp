@@ -8,6 +8,7 @@
 
 #include "bench_command.hpp"
 #include "polydem/core/error.hpp"
+#include "run_command.hpp"
 #include "shape_command.hpp"
 #include "voronoi_command.hpp"
 
@@ -29,6 +30,7 @@ int main(int argc, char **argv) {
   polydem::app::add_shape_command(app);
   polydem::app::add_voronoi_command(app);
   polydem::app::add_bench_command(app);
+  polydem::app::add_run_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError &e) {

@@ -86,6 +86,7 @@ void pair_forces(std::span<const FeatureContact> contacts, const PairSetup &s, C
   for (int k = 0; k < static_cast<int>(contacts.size()); ++k) {
     const FeatureContact &c = contacts[k];
     const Real ratio = c.overlap / s.overlap_scale;
+    out.max_overlap = std::max(out.max_overlap, c.overlap);
     if (!(ratio <= out.max_overlap_ratio)) { // also catches NaN
       out.max_overlap_ratio = ratio;
       out.worst = k;

@@ -56,6 +56,8 @@ int World::add_shape(geometry::ShapeTemplate t) {
 
 const geometry::ShapeTemplate &World::shape(int id) const { return shapes_[id]->tmpl; }
 
+const contact::CoreView &World::core_view(int id) const { return shapes_[id]->view; }
+
 Gid World::add_body(const BodyInit &b) {
   POLYDEM_VERIFY(!started_, "World::add_body after start()");
   POLYDEM_VERIFY(b.shape >= 0 && b.shape < static_cast<int>(shapes_.size()),

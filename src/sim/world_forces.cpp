@@ -87,7 +87,7 @@ interactions::PairSetup World::pair_setup(int a, int b) const {
 void World::contact_laws() {
   history_.begin_step();
   contacts_ = 0;
-  max_ratio_ = 0;
+  max_ratio_ = max_overlap_ = 0;
   int worst_pair = -1, worst_wall = -1; // where max δ/r is
   pair_results_.resize(pairs_.size());
   for (size_t p = 0; p < pairs_.size(); ++p) {
@@ -96,6 +96,7 @@ void World::contact_laws() {
     interactions::PairResult &r = pair_results_[p];
     interactions::pair_forces(c, pair_setup(pairs_[p].a, pairs_[p].b), history_, r);
     contacts_ += r.contacts;
+    max_overlap_ = std::max(max_overlap_, r.max_overlap);
     if (r.worst >= 0 && !(r.max_overlap_ratio <= max_ratio_)) max_ratio_ = r.max_overlap_ratio, worst_pair = int(p);
   }
   wall_results_.resize(wall_candidates_.size());
@@ -105,6 +106,7 @@ void World::contact_laws() {
     interactions::PairResult &r = wall_results_[k];
     interactions::pair_forces(c, wall_setup(wall_candidates_[k][0], wall_candidates_[k][1]), history_, r);
     contacts_ += r.contacts;
+    max_overlap_ = std::max(max_overlap_, r.max_overlap);
     if (r.worst >= 0 && !(r.max_overlap_ratio <= max_ratio_))
       max_ratio_ = r.max_overlap_ratio, worst_wall = int(k), worst_pair = -1;
   }

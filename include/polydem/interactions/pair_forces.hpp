@@ -36,6 +36,7 @@ struct PairSetup {
 struct PairResult {
   Vec3 force_a{0, 0, 0}, torque_a{0, 0, 0}, torque_b{0, 0, 0};
   int contacts = 0;            ///< force-bearing contacts (a face–face contact counts once)
+  Real max_overlap = 0;        ///< max δ over the pair's contacts (m)
   Real max_overlap_ratio = 0;  ///< max δ/r over the pair's contacts
   int worst = -1;              ///< the contact with that ratio
 };

@@ -90,6 +90,8 @@ public:
   // Observation.
   const particles::ParticleStore &store() const { return store_; }
   const geometry::ShapeTemplate &shape(int id) const;
+  const contact::CoreView &core_view(int id) const; ///< the narrow phase's view of template `id`
+  int num_shapes() const { return static_cast<int>(shapes_.size()); }
   const laws::Material &material(int id) const { return materials_[id]; }
   const laws::PairLaw &pair_law(int a, int b) const;
   const std::vector<WallInit> &walls() const { return walls_; }
@@ -100,6 +102,7 @@ public:
   Real kinetic_rotational() const;
   int contacts() const { return contacts_; }           ///< force-bearing contacts of the last force evaluation
   Real max_overlap_ratio() const { return max_ratio_; } ///< max δ/r of the last force evaluation
+  Real max_overlap() const { return max_overlap_; }      ///< max δ (m) of the last force evaluation
   std::int64_t neighbour_builds() const { return verlet_.builds(); }
   const interactions::ContactHistory &history() const { return history_; }
   const std::array<double, static_cast<int>(Phase::Count)> &times() const { return times_; }
@@ -164,7 +167,7 @@ private:
   Real time_ = 0;
   std::int64_t steps_ = 0;
   int contacts_ = 0;
-  Real max_ratio_ = 0;
+  Real max_ratio_ = 0, max_overlap_ = 0;
   std::array<double, static_cast<int>(Phase::Count)> times_{};
 };
 

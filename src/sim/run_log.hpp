@@ -1,0 +1,25 @@
+#pragma once
+// The run's console: every line goes to the terminal and to DIR/log.txt (flushed per line, so a
+// killed run keeps its log).
+
+#include <fstream>
+#include <ostream>
+#include <string>
+
+namespace polydem::sim {
+
+class RunLog {
+public:
+  RunLog(std::ostream &console, const std::string &path);
+  void line(const std::string &s);
+  void console_only(const std::string &s);
+
+private:
+  std::ostream &console_;
+  std::ofstream file_;
+};
+
+/// "1:02:03" / "2:03" for a duration in seconds.
+std::string clock_time(double seconds);
+
+} // namespace polydem::sim

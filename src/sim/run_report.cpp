@@ -1,0 +1,89 @@
+#include "run_report.hpp"
+
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace polydem::sim {
+
+namespace {
+
+std::string axes(const std::array<bool, 3> &p) {
+  std::string s;
+  for (int a = 0; a < 3; ++a)
+    if (p[a]) s += "xyz"[a];
+  return s.empty() ? "none" : s;
+}
+
+int free_bodies(const World &w) {
+  int n = 0;
+  for (int i = 0; i < w.store().n_owned(); ++i) n += integration::motion_of(w.store().flags[i]) == integration::Motion::Free;
+  return n;
+}
+
+} // namespace
+
+void print_banner(RunLog &log, const RunOptions &opt, const io::RunConfig &cfg, const Setup &setup,
+                  const std::string &dir) {
+  const World &w = *setup.world;
+  const TimeStepReport &ts = setup.time_step;
+  log.line(fmt::format("{} — run {}", opt.version, cfg.file));
+  log.line(fmt::format("particles  {} ({} free), {} shape templates, {} materials, {} walls", w.store().n_owned(),
+                       free_bodies(w), w.num_shapes(), setup.material_names.size(), w.walls().size()));
+  const Box &b = w.options().box;
+  log.line(fmt::format("domain     [{:g}, {:g}] x [{:g}, {:g}] x [{:g}, {:g}] m, periodic: {}", b.lo.x, b.hi.x, b.lo.y,
+                       b.hi.y, b.lo.z, b.hi.z, axes(b.periodic)));
+  log.line(fmt::format("time step  dt = {:.4g} s = {:.3g} x critical {:.4g} s (Rayleigh {:.4g} s, Hertz {:.4g} s)",
+                       ts.dt, ts.dt / ts.critical, ts.critical, ts.rayleigh, ts.hertz));
+  if (ts.above_critical)
+    log.line(fmt::format("WARNING: the explicit time step {:.4g} s exceeds the critical step {:.4g} s; the run may "
+                         "go unstable",
+                         ts.dt, ts.critical));
+  log.line(fmt::format("run        {} steps to t = {:.6g} s; Verlet skin {:.4g} m; detector {}", setup.steps,
+                       setup.steps * ts.dt, w.options().skin, w.options().reference_detector ? "reference" : "fast"));
+  log.line(fmt::format("output     {}/ (series every {}, {} probes)", dir,
+                       cfg.output.every_steps > 0 ? fmt::format("{} steps", cfg.output.every_steps)
+                                                  : fmt::format("{:g} s", cfg.output.every_time),
+                       cfg.output.probes.size()));
+  log.line("---- resolved deck ----");
+  std::istringstream deck(cfg.resolved);
+  for (std::string l; std::getline(deck, l);) log.line(l);
+  log.line("-----------------------");
+}
+
+void print_thermo_header(RunLog &log) {
+  log.line(fmt::format("{:>10} {:>12} {:>6} {:>9} {:>9} {:>8} {:>11} {:>11} {:>8}", "step", "t (s)", "done", "steps/s",
+                       "ETA", "contacts", "KE_t (J)", "KE_r (J)", "max d/r"));
+}
+
+void print_thermo(RunLog &log, const World &w, std::int64_t total_steps, double wall_seconds) {
+  const double rate = wall_seconds > 0 ? static_cast<double>(w.steps()) / wall_seconds : 0;
+  const double eta = rate > 0 ? static_cast<double>(total_steps - w.steps()) / rate : 0;
+  log.line(fmt::format("{:>10} {:>12.6g} {:>5.1f}% {:>9.0f} {:>9} {:>8} {:>11.4e} {:>11.4e} {:>8.3f}", w.steps(),
+                       w.time(), total_steps > 0 ? 100.0 * static_cast<double>(w.steps()) / total_steps : 100.0, rate,
+                       clock_time(eta), w.contacts(), w.kinetic_translational(), w.kinetic_rotational(),
+                       w.max_overlap_ratio()));
+}
+
+void print_phase_table(RunLog &log, const World &w, double output_seconds, double wall_seconds) {
+  log.line("phase times (1 rank: min = avg = max)");
+  log.line(fmt::format("  {:<14} {:>10} {:>7} {:>12}", "phase", "s", "%", "us/step"));
+  const double steps = std::max<double>(1, static_cast<double>(w.steps()));
+  const auto row = [&](const std::string &name, double s) {
+    log.line(fmt::format("  {:<14} {:>10.3f} {:>6.1f}% {:>12.2f}", name, s, wall_seconds > 0 ? 100 * s / wall_seconds : 0,
+                         1e6 * s / steps));
+  };
+  double accounted = output_seconds;
+  for (int p = 0; p < static_cast<int>(Phase::Count); ++p) {
+    row(to_string(static_cast<Phase>(p)), w.times()[p]);
+    accounted += w.times()[p];
+  }
+  row("output", output_seconds);
+  row("other", std::max(0.0, wall_seconds - accounted));
+  row("total", wall_seconds);
+  const double particle_steps = steps * w.store().n_owned();
+  log.line(fmt::format("  {:.4g} particle-steps/s, {} neighbour-list builds", wall_seconds > 0 ? particle_steps / wall_seconds : 0,
+                       w.neighbour_builds()));
+}
+
+} // namespace polydem::sim

@@ -1,0 +1,25 @@
+#pragma once
+// Pieces of build_setup (private to the sim module).
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "polydem/io/run_config.hpp"
+#include "polydem/sim/world.hpp"
+
+namespace polydem::sim::detail {
+
+/// Shape name -> template ids (several for a Voronoi group).
+using ShapeTable = std::map<std::string, std::vector<int>>;
+
+ShapeTable add_shapes(World &w, const std::vector<io::ShapeSpec> &specs, std::vector<std::string> &names);
+
+/// Explicit then generated bodies; returns each body's deck location (per gid).
+std::vector<std::string> add_bodies(World &w, const io::RunConfig &cfg, const ShapeTable &shapes);
+
+/// Throws naming the deck locations when a body lies outside the domain, overlaps another body
+/// (periodic images included) or touches a wall.
+void check_placement(const World &w, const std::vector<std::string> &where, const Box &box);
+
+} // namespace polydem::sim::detail
