@@ -20,7 +20,7 @@ enum class ShapeKind { Sphere, Box, Tetrahedron, Octahedron, Icosahedron, Points
 struct ShapeSpec {
   std::string name;
   ShapeKind kind = ShapeKind::Sphere;
-  Real radius = 0;          ///< dilation radius r (m); a sphere's radius; for voronoi: see radius_fraction
+  Real radius = 0;          ///< dilation radius r (m); a sphere's radius; voronoi: radius_fraction · diameter
   Vec3 size{0, 0, 0};       ///< box: edge lengths of the core along x, y, z (m)
   Real edge = 0;            ///< tetrahedron / octahedron / icosahedron: core edge length (m)
   std::vector<Vec3> points; ///< points: the core is their convex hull (m)
@@ -43,8 +43,8 @@ enum class Motion {
 struct ParticleSpec {
   std::string shape, material;
   Vec3 position{0, 0, 0};
-  Quat orientation = Quat::identity(); ///< body (principal) frame -> world
-  Vec3 velocity{0, 0, 0}, angular_velocity{0, 0, 0};
+  Quat orientation = Quat::identity();               ///< body (principal) frame -> world
+  Vec3 velocity{0, 0, 0}, angular_velocity{0, 0, 0}; ///< world frame (m/s, rad/s)
   Motion motion = Motion::Free;
   Vec3 axis{0, 0, 1}; ///< Motion::Axis: unit
   std::string where;
