@@ -212,4 +212,6 @@ void Appendable::write_row(hsize_t row, const void *data) {
   check(H5Dwrite(dset_.get(), mem_type(kind_), mspace.get(), fspace.get(), H5P_DEFAULT, data), w, "write a row of");
 }
 
+void Appendable::flush() { check(H5Dflush(dset_.get()), {path_, name_}, "flush dataset"); }
+
 } // namespace polydem::io::h5

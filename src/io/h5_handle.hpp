@@ -105,6 +105,8 @@ public:
   /// Extends the dataset to `row + 1` rows and writes row `row` from `data` (native, row-major).
   void write_row(hsize_t row, const void *data);
   void close() { dset_.close({path_, name_}); }
+  /// H5Dflush: the dataset's raw data and its object header (the extent) to the file.
+  void flush();
 
 private:
   Handle dset_;

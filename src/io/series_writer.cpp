@@ -119,6 +119,8 @@ void SeriesWriter::append(const SeriesRecord &r) {
     m.force.write_row(row, gather(m.buf, r.probes, &ProbeState::force));
     m.torque.write_row(row, gather(m.buf, r.probes, &ProbeState::torque));
   }
+  // Each dataset's extent and data first, then the file's metadata: a killed run keeps every row.
+  for (h5::Appendable *d : m.datasets()) d->flush();
   h5::flush(m.file, m.path);
   ++m.rows;
 }
