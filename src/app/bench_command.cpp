@@ -8,6 +8,7 @@
 
 #include "json_writer.hpp"
 #include "polydem/bench/narrowphase_bench.hpp"
+#include "polydem/bench/settle_bench.hpp"
 #include "polydem/core/error.hpp"
 
 namespace polydem::app {
@@ -50,6 +51,32 @@ void run_narrowphase(const bench::NarrowphaseBenchOptions &opt, bool json) {
     print_table(result, opt, std::cout);
 }
 
+void run_settle(const bench::SettleBenchOptions &opt, bool json) {
+  const bench::SettleBenchResult r = bench::run_settle_bench(opt);
+  if (json) {
+    JsonWriter w(std::cout);
+    w.begin_object();
+    w.field("particles", r.particles).field("steps", r.steps).field("seconds", r.seconds);
+    w.field("particle_steps_per_second", r.particle_steps_per_second);
+    w.field("contacts_per_particle", r.contacts_per_particle).field("neighbour_builds", r.neighbour_builds);
+    w.key("phase_seconds").begin_object();
+    for (size_t p = 0; p < r.phase_seconds.size(); ++p)
+      w.field(sim::to_string(static_cast<sim::Phase>(p)), r.phase_seconds[p]);
+    w.end_object().end_object();
+    std::cout << '\n';
+    return;
+  }
+  std::cout << fmt::format("settling bed: {} Voronoi stones (30 mm), {} timed steps after {} warm-up steps\n",
+                           r.particles, r.steps, opt.warmup);
+  std::cout << fmt::format("{:.4g} particle-steps/s ({:.3f} s), {:.2f} contacts per particle, {} neighbour builds\n",
+                           r.particle_steps_per_second, r.seconds, r.contacts_per_particle, r.neighbour_builds);
+  for (size_t p = 0; p < r.phase_seconds.size(); ++p)
+    std::cout << fmt::format("  {:<14} {:>8.3f} s {:>6.1f}%  {:>8.1f} ns per particle-step\n",
+                             sim::to_string(static_cast<sim::Phase>(p)), r.phase_seconds[p],
+                             100 * r.phase_seconds[p] / r.seconds,
+                             1e9 * r.phase_seconds[p] / (static_cast<double>(r.particles) * r.steps));
+}
+
 /// CLI11 parses "-1" into an unsigned seed by wrapping around; refuse it instead.
 std::string reject_negative(const std::string &value) {
   return !value.empty() && value.front() == '-' ? "must be a non-negative integer, got " + value : std::string();
@@ -70,6 +97,15 @@ void add_bench_command(CLI::App &app) {
   cmd->add_option("--seed", opt->seed, "Random seed")->check(reject_negative)->capture_default_str();
   cmd->add_flag("--json", *json, "Print one JSON object instead of the table");
   cmd->callback([opt, json] { run_narrowphase(*opt, *json); });
+
+  auto settle = std::make_shared<bench::SettleBenchOptions>();
+  CLI::App *bed = bench_cmd->add_subcommand("settle", "particle-steps/s of a settling bed of Voronoi stones");
+  bed->add_option("--particles", settle->particles, "Stones (>= 1)")->capture_default_str();
+  bed->add_option("--warmup", settle->warmup, "Untimed steps first (>= 0)")->capture_default_str();
+  bed->add_option("--steps", settle->steps, "Timed steps (>= 1)")->capture_default_str();
+  bed->add_option("--seed", settle->seed, "Random seed")->check(reject_negative)->capture_default_str();
+  bed->add_flag("--json", *json, "Print one JSON object instead of the table");
+  bed->callback([settle, json] { run_settle(*settle, *json); });
 }
 
 } // namespace polydem::app

@@ -1,1 +1,1 @@
-polydem_module(bench DEPS polydem::contact polydem::geometry)
+polydem_module(bench DEPS polydem::contact polydem::geometry polydem::sim)

@@ -24,7 +24,9 @@ void wrap_owned(particles::ParticleStore &store, const Box &box) {
     for (int a = 0; a < 3; ++a) {
       if (!box.periodic[a] || (c[a] >= box.lo[a] && c[a] < box.hi[a])) continue;
       c[a] -= l[a] * std::floor((c[a] - box.lo[a]) / l[a]);
-      if (c[a] >= box.hi[a]) c[a] = box.lo[a]; // rounding of a point just below lo
+      // The shift's round-off can leave c an ulp outside [lo, hi) (e.g. x = hi gives lo − ulp).
+      if (c[a] < box.lo[a]) c[a] += l[a];
+      if (c[a] >= box.hi[a] || c[a] < box.lo[a]) c[a] = box.lo[a];
     }
     store.x[i] = {c[0], c[1], c[2]};
   }

@@ -48,11 +48,6 @@ void make_face_patch(std::span<const contact::FeatureContact> contacts, FacePatc
   }
   for (int k = 0; k < p.n; ++k)
     p.weight[k] = p.area > 0 ? Real(0.5) * (tri[(k + p.n - 1) % p.n] + tri[k]) / p.area : Real(1) / p.n;
-  for (int k = 0; k < p.n; ++k) {
-    const contact::FeatureContact &c = contacts[p.index[k]];
-    p.lever_a += p.weight[k] * c.lever_a;
-    p.lever_b += p.weight[k] * c.lever_b;
-  }
 }
 
 } // namespace polydem::interactions

@@ -2,7 +2,7 @@
 // The overlap polygon of a face–face contact from its corner contacts (pair_forces.hpp): corners
 // ordered by angle about their centroid in the plane ⊥ the mean normal, the polygon's area and
 // each corner's area share w_k (half the two fan triangles at the corner, so Σ w_k = 1; equal
-// shares when the corners are collinear), the area-weighted point c̄ = Σ w_k c_k with its lever arms.
+// shares when the corners are collinear).
 
 #include <span>
 
@@ -16,7 +16,6 @@ struct FacePatch {
   Real weight[contact::kMaxPairContacts];
   Real area = 0;
   Vec3 normal{0, 0, 0}; ///< mean of the corners' normals, unit, from A to B
-  Vec3 lever_a{0, 0, 0}, lever_b{0, 0, 0};
 };
 
 void make_face_patch(std::span<const contact::FeatureContact> contacts, FacePatch &patch);

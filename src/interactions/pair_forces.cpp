@@ -62,19 +62,28 @@ void face_face_contact(std::span<const FeatureContact> contacts, const PairSetup
   FacePatch patch;
   make_face_patch(contacts, patch);
   const Real r_c = std::max(2 * smallest_radius(s), std::sqrt(patch.area / std::numbers::pi_v<Real>));
-  Real f_total = 0;
+  Real f_n[contact::kMaxPairContacts], f_total = 0;
+  Vec3 v_rel[contact::kMaxPairContacts];
   for (int k = 0; k < patch.n; ++k) {
     const FeatureContact &c = contacts[patch.index[k]];
-    const Vec3 v_rel = relative_velocity(s, c.lever_a, c.lever_b);
-    const Real f = patch.weight[k] * laws::damped_hertz_force(s.law->k_hertz, r_c, s.law->beta, s.m_eff, c.overlap,
-                                                              -dot(v_rel, c.normal));
-    f_total += f;
-    apply(out, -f * c.normal, c.lever_a, c.lever_b);
+    v_rel[k] = relative_velocity(s, c.lever_a, c.lever_b);
+    f_n[k] = patch.weight[k] * laws::damped_hertz_force(s.law->k_hertz, r_c, s.law->beta, s.m_eff, c.overlap,
+                                                        -dot(v_rel[k], c.normal));
+    f_total += f_n[k];
   }
-  const FeatureContact &c0 = contacts[patch.index[0]];
-  const Vec3 v_rel = relative_velocity(s, patch.lever_a, patch.lever_b);
-  const ContactKey key = key_of(s, contact::FeatureKind::Face, c0.face_a, contact::FeatureKind::Face, c0.face_b);
-  apply(out, tangential(s, history, key, patch.normal, v_rel, f_total, r_c), patch.lever_a, patch.lever_b);
+  // The patch's tangential stiffness K_t(Σ F_n, R_c), shared among the corners by their weights.
+  const Real k_patch = laws::mindlin_stiffness_effective(s.law->g_star, s.law->e_star, f_total, r_c);
+  for (int k = 0; k < patch.n; ++k) {
+    const FeatureContact &c = contacts[patch.index[k]];
+    const ContactKey key = key_of(s, c.kind_a, c.id_a, c.kind_b, c.id_b);
+    ContactState st = history.state(key);
+    const laws::TangentialUpdate u = laws::update_tangential(st.tangential_force, c.normal, -v_rel[k],
+                                                             patch.weight[k] * k_patch, s.dt, s.law->friction, f_n[k]);
+    st.tangential_force = u.force;
+    ++st.age;
+    history.update(key, st);
+    apply(out, -f_n[k] * c.normal + u.force, c.lever_a, c.lever_b);
+  }
 }
 
 } // namespace
@@ -100,6 +109,26 @@ void pair_forces(std::span<const FeatureContact> contacts, const PairSetup &s, C
       ++out.contacts;
     }
   }
+}
+
+Real pair_elastic_energy(std::span<const FeatureContact> contacts, const PairSetup &s) {
+  const auto energy = [&](Real r_c, Real overlap) {
+    return overlap > 0 ? Real(0.4) * s.law->k_hertz * std::sqrt(r_c) * overlap * overlap * std::sqrt(overlap) : Real(0);
+  };
+  Real e = 0;
+  bool patch_done = false;
+  for (const FeatureContact &c : contacts) {
+    if (!c.face_face) {
+      e += energy(contact_radius(c.type, c.kind_a, s.rho_a, s.rho_b), c.overlap);
+    } else if (!patch_done) {
+      FacePatch patch;
+      make_face_patch(contacts, patch);
+      const Real r_c = std::max(2 * smallest_radius(s), std::sqrt(patch.area / std::numbers::pi_v<Real>));
+      for (int k = 0; k < patch.n; ++k) e += patch.weight[k] * energy(r_c, contacts[patch.index[k]].overlap);
+      patch_done = true;
+    }
+  }
+  return e;
 }
 
 } // namespace polydem::interactions

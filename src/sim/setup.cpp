@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "polydem/laws/normal.hpp"
 #include "polydem/laws/time_step.hpp"
 #include "setup_internal.hpp"
 
@@ -23,7 +24,7 @@ TimeStepReport critical_time_step(const World &w) {
     const Real scale = s.scale[i], rho = scale * t.radius;
     const Real r_eq = scale * std::cbrt(3 * t.mass.volume / (4 * std::numbers::pi_v<Real>));
     r.rayleigh = std::min(r.rayleigh, laws::rayleigh_time_step(r_eq, mat.density, mat.shear_modulus, mat.poisson));
-    const Real k_h = laws::mix(mat, mat).k_hertz, r_c = std::max(2 * rho, r_eq);
+    const Real k_h = laws::hertz_modulus(mat.shear_modulus, mat.poisson), r_c = std::max(2 * rho, r_eq);
     r.hertz = std::min(r.hertz, laws::hertz_oscillation_period(s.mass[i] / 2, k_h, r_c, rho) / std::numbers::pi_v<Real>);
   }
   r.critical = std::min(r.rayleigh, r.hertz);

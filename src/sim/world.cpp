@@ -68,7 +68,7 @@ Gid World::add_body(const BodyInit &b) {
   const geometry::ShapeTemplate &t = shapes_[b.shape]->tmpl;
   const Real rho = materials_[b.material].density, s = b.scale;
   particles::Particle p;
-  p.gid = store_.n_owned();
+  p.gid = b.gid >= 0 ? b.gid : store_.n_owned(); // add_owned rejects a duplicate
   p.shape = b.shape;
   p.material = b.material;
   p.scale = s;

@@ -131,6 +131,19 @@ std::string World::overlap_diagnostic(int pair, int wall) const {
                      what, max_ratio_);
 }
 
+Real World::elastic_energy() const {
+  Real e = 0;
+  for (size_t p = 0; p < pairs_.size(); ++p)
+    e += interactions::pair_elastic_energy(
+        {contacts_buf_.data() + contact_offsets_[p], contacts_buf_.data() + contact_offsets_[p + 1]},
+        pair_setup(pairs_[p].a, pairs_[p].b));
+  for (size_t k = 0; k < wall_candidates_.size(); ++k)
+    e += interactions::pair_elastic_energy(
+        {wall_contacts_.data() + wall_offsets_[k], wall_contacts_.data() + wall_offsets_[k + 1]},
+        wall_setup(wall_candidates_[k][0], wall_candidates_[k][1]));
+  return e;
+}
+
 interactions::PairSetup World::wall_setup(int i, int w) const {
   interactions::PairSetup s;
   s.law = &pair_law(store_.material[i], walls_[w].material);

@@ -23,8 +23,8 @@ POLYDEM_HD inline void rotate_about_body_axis(RotorState &s, int axis, Real angl
   const Real c = std::cos(Real(0.5) * angle), sn = std::sin(Real(0.5) * angle);
   const Quat r{c, axis == 0 ? sn : Real(0), axis == 1 ? sn : Real(0), axis == 2 ? sn : Real(0)};
   s.q = s.q * r;
-  // π ← rot_axis(−angle) π: components in the rotated body frame.
-  const Real ca = std::cos(angle), sa = std::sin(angle);
+  // π ← rot_axis(−angle) π: components in the rotated body frame (double-angle forms of c, sn).
+  const Real ca = c * c - sn * sn, sa = 2 * sn * c;
   const int i = (axis + 1) % 3, j = (axis + 2) % 3;
   Real p[3] = {s.pi.x, s.pi.y, s.pi.z};
   const Real pi_i = p[i], pi_j = p[j];

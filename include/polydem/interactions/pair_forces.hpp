@@ -8,8 +8,10 @@
 // A face–face contact (N ≥ 3 corners c_k of the faces' overlap polygon, area A) is one contact:
 //   w_k = the corner's share of A (half the two fan triangles centroid–c_{k−1}–c_k, c_k–c_{k+1}),
 //   R_c = max(2ρ_min, √(A/π)),   F_n,k = w_k F_n(δ_k, δ̇_k; R_c) at c_k along n_k,
-//   one tangential spring (history key: the two faces) at c̄ = Σ w_k c_k with F_n = Σ F_n,k.
-// Σ w_k = 1, so a uniform overlap δ gives F_n(δ; R_c) whatever N is, and R_c follows the area.
+//   a tangential spring per corner (its own history) with stiffness w_k K_t(Σ F_n,k, R_c) and
+//   Coulomb limit μ F_n,k: the patch resists sliding and twisting.
+// Σ w_k = 1, so a uniform overlap δ gives F_n(δ; R_c) and a uniform slip the tangential force of
+// one spring K_t(F_n, R_c), whatever N is; R_c follows the area.
 
 #include <span>
 
@@ -44,5 +46,11 @@ struct PairResult {
 /// Evaluates every contact of one pair and stores their new states in `history`.
 void pair_forces(std::span<const contact::FeatureContact> contacts, const PairSetup &setup, ContactHistory &history,
                  PairResult &out);
+
+/// The elastic energy stored in one pair's contacts (J): the potential of the undamped normal
+/// forces above at their current R_c (and, face–face, weights), (2/5) K δ^{5/2} per contact and
+/// Σ_k w_k (2/5) K δ_k^{5/2} for a face–face contact. An observable; it is not an exact potential
+/// where R_c or w_k change with the geometry (a contact changing type, a patch changing area).
+Real pair_elastic_energy(std::span<const contact::FeatureContact> contacts, const PairSetup &setup);
 
 } // namespace polydem::interactions

@@ -46,6 +46,7 @@ struct BodyInit {
   Vec3 v{0, 0, 0}, omega{0, 0, 0};
   integration::Motion motion = integration::Motion::Free;
   Vec3 axis{0, 0, 1}; ///< Motion::Axis only
+  Gid gid = -1;       ///< < 0: the next gid (the number of bodies added so far)
 };
 
 struct WallInit {
@@ -79,7 +80,7 @@ public:
   /// Explicit friction / restitution for a material pair (< 0 keeps the mixing rule's value).
   void set_pair_law(int a, int b, Real friction, Real restitution);
   int add_shape(geometry::ShapeTemplate t);
-  Gid add_body(const BodyInit &b); ///< gids 0, 1, 2, … in call order
+  Gid add_body(const BodyInit &b); ///< gids 0, 1, 2, … in call order unless b.gid is given (unique)
   void add_wall(const WallInit &w);
   void set_options(const Options &o);
   /// Mixes the pair laws, checks the set-up, builds the neighbour list and computes the first forces.
@@ -103,6 +104,8 @@ public:
   int contacts() const { return contacts_; }           ///< force-bearing contacts of the last force evaluation
   Real max_overlap_ratio() const { return max_ratio_; } ///< max δ/r of the last force evaluation
   Real max_overlap() const { return max_overlap_; }      ///< max δ (m) of the last force evaluation
+  /// Elastic energy stored in the contacts of the last force evaluation (J; pair_elastic_energy).
+  Real elastic_energy() const;
   std::int64_t neighbour_builds() const { return verlet_.builds(); }
   const interactions::ContactHistory &history() const { return history_; }
   const std::array<double, static_cast<int>(Phase::Count)> &times() const { return times_; }
