@@ -55,9 +55,12 @@ void detect_wall(const CoreView &a, const Pose &pa, const Wall &wall, const Dete
   out.count = 0;
   out.status = DetectStatus::Ok;
   const Real reach = pa.scale * a.radius + wall.radius;
-  const Vec3 toward_wall = rotate_inv(pa.q, -wall.normal); // body frame
+  // Heights above the plane from the body frame: h_i = n·(x − p₀) + s (Rᵀn)·v_i.
+  const Real base = dot(wall.normal, pa.x - wall.point);
+  if (base - pa.scale * a.core_radius >= reach) return; // no vertex within reach (nor behind)
+  const Vec3 n_body = rotate_inv(pa.q, wall.normal), toward_wall = -n_body;
   for (int i = 0; i < a.num_vertices; ++i) {
-    const Real h = dot(wall.normal, pa.x + rotate(pa.q, scaled_vertex(a, pa.scale, i)) - wall.point);
+    const Real h = base + pa.scale * dot(n_body, a.vertices[i]);
     if (!(h > 0)) {
       out.status = DetectStatus::CoresIntersect;
       out.count = 0;

@@ -23,10 +23,16 @@ ContactState ContactHistory::state(const ContactKey &key) const {
   return k >= 0 ? states_[k] : ContactState{};
 }
 
-void ContactHistory::update(const ContactKey &key, const ContactState &s) {
+void ContactHistory::update(const ContactKey &key, const ContactState &s) { update(find(key), key, s); }
+
+ContactState ContactHistory::state(const ContactKey &key, int &slot) const {
+  slot = find(key);
+  return slot >= 0 ? states_[slot] : ContactState{};
+}
+
+void ContactHistory::update(int k, const ContactKey &key, const ContactState &s) {
   POLYDEM_VERIFY(key.gid_a < key.gid_b,
                  fmt::format("contact key must have gid_a < gid_b, got {} and {}", key.gid_a, key.gid_b));
-  const int k = find(key);
   if (k >= 0) {
     states_[k] = s;
     alive_[k] = 1;

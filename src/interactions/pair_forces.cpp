@@ -25,6 +25,11 @@ Real smallest_radius(const PairSetup &s) {
   return std::max(s.rho_a, s.rho_b);
 }
 
+/// The tangential dashpot c_t = β √(m* K_t) (N·s/m): the normal law's damping with the Mindlin
+/// stiffness, so stuck contacts (a resting block's rocking and twisting) are damped as the normal
+/// oscillation is; β = 0 (e = 1) gives none.
+Real tangential_damping(const PairSetup &s, Real k_t) { return s.law->beta * std::sqrt(s.m_eff * k_t); }
+
 ContactKey key_of(const PairSetup &s, contact::FeatureKind ka, int ia, contact::FeatureKind kb, int ib) {
   return {s.gid_a, s.gid_b, static_cast<std::uint8_t>(ka), static_cast<std::uint8_t>(kb), ia, ib};
 }
@@ -32,13 +37,14 @@ ContactKey key_of(const PairSetup &s, contact::FeatureKind ka, int ia, contact::
 /// The tangential force at a point, from the stored one; stores the new state.
 Vec3 tangential(const PairSetup &s, ContactHistory &history, const ContactKey &key, const Vec3 &n, const Vec3 &v_rel,
                 Real normal_force, Real contact_radius) {
-  ContactState st = history.state(key);
+  int slot;
+  ContactState st = history.state(key, slot);
   const Real k_t = laws::mindlin_stiffness_effective(s.law->g_star, s.law->e_star, normal_force, contact_radius);
-  const laws::TangentialUpdate u =
-      laws::update_tangential(st.tangential_force, n, -v_rel, k_t, s.dt, s.law->friction, normal_force);
-  st.tangential_force = u.force;
+  const laws::TangentialUpdate u = laws::update_tangential(st.tangential_force, n, -v_rel, k_t, s.dt, s.law->friction,
+                                                           normal_force, tangential_damping(s, k_t));
+  st.tangential_force = u.stored;
   ++st.age;
-  history.update(key, st);
+  history.update(slot, key, st);
   return u.force;
 }
 
@@ -76,12 +82,14 @@ void face_face_contact(std::span<const FeatureContact> contacts, const PairSetup
   for (int k = 0; k < patch.n; ++k) {
     const FeatureContact &c = contacts[patch.index[k]];
     const ContactKey key = key_of(s, c.kind_a, c.id_a, c.kind_b, c.id_b);
-    ContactState st = history.state(key);
-    const laws::TangentialUpdate u = laws::update_tangential(st.tangential_force, c.normal, -v_rel[k],
-                                                             patch.weight[k] * k_patch, s.dt, s.law->friction, f_n[k]);
-    st.tangential_force = u.force;
+    int slot;
+    ContactState st = history.state(key, slot);
+    const Real k_t = patch.weight[k] * k_patch;
+    const laws::TangentialUpdate u = laws::update_tangential(st.tangential_force, c.normal, -v_rel[k], k_t, s.dt,
+                                                             s.law->friction, f_n[k], tangential_damping(s, k_t));
+    st.tangential_force = u.stored;
     ++st.age;
-    history.update(key, st);
+    history.update(slot, key, st);
     apply(out, -f_n[k] * c.normal + u.force, c.lever_a, c.lever_b);
   }
 }

@@ -94,6 +94,10 @@ void World::contact_laws() {
     const std::span<const contact::FeatureContact> c(contacts_buf_.data() + contact_offsets_[p],
                                                      contacts_buf_.data() + contact_offsets_[p + 1]);
     interactions::PairResult &r = pair_results_[p];
+    if (c.empty()) { // most listed pairs do not touch
+      r = interactions::PairResult{};
+      continue;
+    }
     interactions::pair_forces(c, pair_setup(pairs_[p].a, pairs_[p].b), history_, r);
     contacts_ += r.contacts;
     max_overlap_ = std::max(max_overlap_, r.max_overlap);
@@ -104,6 +108,10 @@ void World::contact_laws() {
     const std::span<const contact::FeatureContact> c(wall_contacts_.data() + wall_offsets_[k],
                                                      wall_contacts_.data() + wall_offsets_[k + 1]);
     interactions::PairResult &r = wall_results_[k];
+    if (c.empty()) {
+      r = interactions::PairResult{};
+      continue;
+    }
     interactions::pair_forces(c, wall_setup(wall_candidates_[k][0], wall_candidates_[k][1]), history_, r);
     contacts_ += r.contacts;
     max_overlap_ = std::max(max_overlap_, r.max_overlap);
@@ -180,7 +188,7 @@ void World::assemble() {
     store_.torque[i] = t;
   }
   std::fill(wall_force_.begin(), wall_force_.end(), Vec3{0, 0, 0});
-  for (size_t k = 0; k < wall_candidates_.size(); ++k) wall_force_[wall_candidates_[k][1]] -= wall_results_[k].force_a;
+  for (const int k : wall_sum_order_) wall_force_[wall_candidates_[k][1]] -= wall_results_[k].force_a;
 }
 
 void World::integrate_first_half() {

@@ -36,6 +36,9 @@ public:
   ContactState state(const ContactKey &key) const;
   /// Stores the state for this step (marks the contact alive; age counts the steps it lived).
   void update(const ContactKey &key, const ContactState &s);
+  /// state() and update() with one lookup: `slot` from the first is passed to the second.
+  ContactState state(const ContactKey &key, int &slot) const;
+  void update(int slot, const ContactKey &key, const ContactState &s);
   void end_step();
 
   int size() const { return static_cast<int>(keys_.size()); }
