@@ -33,6 +33,8 @@ int main(int argc, char **argv) {
   polydem::app::add_run_command(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError &e) {
+    return e.get_exit_code(); // a subcommand's own status, already reported (polydem run: 2 = unstable)
   } catch (const CLI::ParseError &e) {
     return app.exit(e) == 0 ? 0 : 1;
   } catch (const polydem::Error &e) {

@@ -121,6 +121,13 @@ void World::build_order() {
   wall_order_offsets_.assign(n_owned + 1, 0);
   for (const auto &c : wall_candidates_) ++wall_order_offsets_[c[0] + 1];
   for (int i = 0; i < n_owned; ++i) wall_order_offsets_[i + 1] += wall_order_offsets_[i];
+  // The walls' total forces are summed by particle gid, not by storage index (DESIGN.md §4).
+  wall_sum_order_.resize(wall_candidates_.size());
+  for (int k = 0; k < static_cast<int>(wall_candidates_.size()); ++k) wall_sum_order_[k] = k;
+  std::sort(wall_sum_order_.begin(), wall_sum_order_.end(), [&](int x, int y) {
+    return std::tuple(store_.gid[wall_candidates_[x][0]], wall_candidates_[x][1]) <
+           std::tuple(store_.gid[wall_candidates_[y][0]], wall_candidates_[y][1]);
+  });
 }
 
 } // namespace polydem::sim

@@ -26,7 +26,15 @@ set(cli_cases
     voronoi_bad_count
     bench_needs_subcommand
     bench_bad_pairs
-    bench_json)
+    bench_json
+    run_settle_short
+    run_unknown_key
+    run_bad_type
+    run_overlap
+    run_outside_domain
+    run_set_override
+    run_unstable
+    run_missing_deck)
 
 foreach(case IN LISTS cli_cases)
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:polydem> ${case})

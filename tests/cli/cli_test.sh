@@ -8,6 +8,7 @@ set -euo pipefail
 polydem=$1
 case_name=$2
 python=${PYTHON:-/usr/bin/python3}
+source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -239,6 +240,174 @@ for k in ("reference_apart_ns", "fast_apart_ns", "reference_touching_ns", "fast_
 assert 15 <= d["vertices"] <= 30, d["vertices"]
 assert d["fast_apart_ns"] < d["reference_apart_ns"]
 assert d["contacts_per_touching_pair"] >= 1'
+}
+
+# write_deck FILE: a small valid `polydem run` deck (one granite sphere above a steel floor in a
+# 0.1 m box). $density, $particles (the [[particles]] tables) and $time (the [time] body) replace
+# its parts when set.
+write_deck() {
+  local p t
+  p=${particles:-$'[[particles]]\nshape = "ball"\nmaterial = "granite"\nposition = [0.05, 0.05, 0.03]'}
+  t=${time:-$'dt = 1.0e-6\nsteps = 20'}
+  cat >"$1" <<TOML
+# cli test deck
+[materials.granite]
+density = ${density:-2600.0}
+shear_modulus = 2.0e10
+poisson = 0.25
+friction = 0.5
+restitution = 1.0
+
+[shapes.ball]
+kind = "sphere"
+radius = 0.01
+
+$p
+
+[walls.floor]
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+material = "granite"
+
+[domain]
+lo = [0.0, 0.0, 0.0]
+hi = [0.1, 0.1, 0.1]
+
+[physics]
+gravity = [0.0, 0.0, -9.81]
+
+[time]
+$t
+
+[output]
+every_steps = 5
+TOML
+}
+
+# check_h5 CODE: runs CODE in python with h5py imported.
+check_h5() {
+  "$python" - "$1" <<'PY' || fail "HDF5 check failed"
+import sys
+import h5py
+import numpy as np
+exec(sys.argv[1])
+PY
+}
+
+# expect_nothing_written DIR: a rejected run leaves no output directory behind.
+expect_nothing_written() { [[ ! -e $1 ]] || fail "the rejected run wrote $1: $(ls -R "$1")"; }
+
+case_run_settle_short() {
+  expect_ok run "$source_dir/run/examples/settle.toml" --set time.end=0.01 -o "$work/settle"
+  [[ ! -s err ]] || fail "stderr not empty: $(cat err)"
+  for f in out settle/log.txt; do
+    grep -Eq '^polydem [0-9]+\.[0-9]+\.[0-9]+ \(.+\) — run .*settle\.toml$' "$f" || fail "$f: no version banner"
+    grep -Eq '^time step  dt = [0-9.e+-]+ s = [0-9.]+ x critical [0-9.e+-]+ s \(Rayleigh' "$f" || fail "$f: no time step line"
+    grep -q -- '^---- resolved deck ----$' "$f" || fail "$f: no resolved deck"
+    grep -Eq '^end = 0\.01$' "$f" || fail "$f: the resolved deck lacks the override end = 0.01"
+    grep -Eq '^\[shapes\.stone\]$' "$f" || fail "$f: the resolved deck lacks [shapes.stone]"
+    grep -Eq '^ +step +t \(s\) +done +steps/s +ETA +contacts' "$f" || fail "$f: no thermo header"
+    grep -q '^phase times' "$f" || fail "$f: no phase-time table"
+    for phase in integrate neighbour 'narrow phase' 'contact laws' assembly output total; do
+      grep -Eq "^  $phase +[0-9]" "$f" || fail "$f: phase table lacks '$phase'"
+    done
+  done
+  # The last thermo line is at the last step, t = 0.01 s.
+  grep -Eq '^ +[0-9]+ +0\.0100[0-9]* +100\.0%' out || fail "no final thermo line at t = 0.01: $(cat out)"
+  check_h5 '
+s = h5py.File("settle/series.h5", "r")
+assert s.attrs["format"] == "polydem-series-1", s.attrs["format"]
+assert "end = 0.01" in s.attrs["deck"]
+t = s["time"][:]
+n = len(t)
+assert n >= 3 and np.all(np.diff(t) > 0), t
+assert abs(t[-1] - 0.01) < 1e-5 and t[0] == 0, t
+assert np.all(np.diff(s["step"][:]) > 0)
+assert list(s["probes/gid"][:]) == [0, 1]
+for k, w in (("position", 3), ("quaternion", 4), ("velocity", 3), ("force", 3)):
+    assert s["probes/" + k].shape == (n, 2, w), (k, s["probes/" + k].shape)
+z = s["probes/position"][:, :, 2]
+assert np.all(z[-1] < z[0]), z  # falling under gravity
+f = h5py.File("settle/final.h5", "r")
+assert f.attrs["format"] == "polydem-final-1"
+assert list(f["particles/gid"][:]) == list(range(8)), f["particles/gid"][:]
+assert f["particles/position"].shape == (8, 3)
+assert abs(f.attrs["time"] - t[-1]) < 1e-12'
+}
+
+case_run_unknown_key() {
+  time=$'dt = 1.0e-6\nsteps = 20\ndtt = 1.0e-6' write_deck deck.toml
+  local line
+  line=$(grep -n '^dtt = ' deck.toml | cut -d: -f1)
+  expect_error "deck.toml:$line:1: time.dtt: unknown key; valid keys here: dt, dt_fraction, end, steps" \
+    run deck.toml -o "$work/o"
+  expect_nothing_written "$work/o"
+}
+
+case_run_bad_type() {
+  density='"heavy"' write_deck deck.toml
+  local line
+  line=$(grep -n '^density = ' deck.toml | cut -d: -f1)
+  expect_error "deck.toml:$line:" run deck.toml -o "$work/o"
+  grep -q "materials.granite.density: expected a number" err || fail "no expected type: $(cat err)"
+  expect_nothing_written "$work/o"
+}
+
+case_run_overlap() {
+  particles=$'[[particles]]\nshape = "ball"\nmaterial = "granite"\nposition = [0.05, 0.05, 0.03]\n\n[[particles]]\nshape = "ball"\nmaterial = "granite"\nposition = [0.05, 0.06, 0.03]' \
+    write_deck deck.toml
+  local first second
+  first=$(grep -n '^\[\[particles\]\]' deck.toml | sed -n 1p | cut -d: -f1)
+  second=$(grep -n '^\[\[particles\]\]' deck.toml | sed -n 2p | cut -d: -f1)
+  expect_error "deck.toml:$first:1: particles[0] and deck.toml:$second:1: particles[1]: the two particles overlap" \
+    run deck.toml -o "$work/o"
+  expect_nothing_written "$work/o"
+}
+
+case_run_outside_domain() {
+  particles=$'[[particles]]\nshape = "ball"\nmaterial = "granite"\nposition = [0.05, 0.12, 0.03]' write_deck deck.toml
+  local line
+  line=$(grep -n '^\[\[particles\]\]' deck.toml | cut -d: -f1)
+  expect_error "deck.toml:$line:1: particles[0]: the particle at (0.05, 0.12, 0.03) lies outside the domain" \
+    run deck.toml -o "$work/o"
+  expect_nothing_written "$work/o"
+}
+
+case_run_set_override() {
+  write_deck deck.toml
+  expect_ok run deck.toml -o "$work/a"
+  grep -Eq '^time step  dt = 1e-06 s = ' out || fail "banner lacks dt = 1e-06: $(grep 'time step' out)"
+  expect_ok run deck.toml --set time.dt=2.5e-7 --set time.steps=8 -o "$work/b"
+  grep -Eq '^time step  dt = 2\.5e-07 s = ' out || fail "banner lacks dt = 2.5e-07: $(grep 'time step' out)"
+  grep -Eq '^run +8 steps to t = 2e-06 s' out || fail "banner lacks 8 steps: $(grep '^run' out)"
+  grep -Eq '^dt = 2\.4999999999999999e-07$' b/log.txt || fail "resolved deck lacks the overridden dt"
+  expect_error "--set time.dt=-1" run deck.toml --set time.dt=-1 -o "$work/c"
+  expect_nothing_written "$work/c"
+}
+
+case_run_unstable() {
+  time=$'dt = 1.0e-3\nsteps = 500' write_deck deck.toml
+  run run deck.toml -o "$work/u"
+  [[ $rc -eq 2 ]] || fail "an unstable run exited with $rc, expected 2; stdout: $(tail -5 out) stderr: $(cat err)"
+  grep -Eq '^WARNING: the explicit time step 0\.001 s exceeds the critical step [0-9.e+-]+ s' out ||
+    fail "no warning about the critical step: $(head -8 out)"
+  for f in out u/log.txt; do
+    grep -Eq '^polydem: error: .*gid [0-9]+.* step [0-9]+|^polydem: error: .*step [0-9]+.*gid [0-9]+' "$f" ||
+      fail "$f: the diagnostic names no gid and step: $(cat "$f")"
+    grep -q 'no final.h5 was written' "$f" || fail "$f: no note on the kept series"
+    grep -q '^phase times' "$f" || fail "$f: no phase-time table"
+  done
+  [[ ! -e u/final.h5 ]] || fail "final.h5 written by an unstable run"
+  check_h5 '
+s = h5py.File("u/series.h5", "r")
+t = s["time"][:]
+assert len(t) >= 2 and np.all(np.diff(t) > 0), t
+assert len(s["step"][:]) == len(t) == len(s["ke_trans"][:])'
+}
+
+case_run_missing_deck() {
+  expect_error "no-such-deck.toml" run no-such-deck.toml -o "$work/o"
+  expect_nothing_written "$work/o"
 }
 
 declare -F "case_$case_name" >/dev/null || fail "unknown case"

@@ -164,6 +164,7 @@ private:
   std::vector<int> order_offsets_;
   std::vector<std::array<int, 2>> order_;
   std::vector<int> wall_order_offsets_; ///< per owned particle, its range of wall_candidates_
+  std::vector<int> wall_sum_order_;     ///< wall_candidates_ by (particle gid, wall): wall_force_'s order
   std::vector<Vec3> wall_force_;
   interactions::ContactHistory history_;
 

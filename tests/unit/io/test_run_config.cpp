@@ -306,7 +306,7 @@ TEST_F(RunConfigTest, ReadsTheSettleExample) {
   EXPECT_EQ(c.particles.size() + static_cast<std::size_t>(c.generate.at(0).count), 8u);
   EXPECT_EQ(c.domain.periodic, (std::array<bool, 3>{true, true, false}));
   EXPECT_EQ(c.time.dt_fraction, 0.2);
-  EXPECT_EQ(c.time.end_time, 0.3);
+  EXPECT_EQ(c.time.end_time, 0.6);
   EXPECT_EQ(c.output.every_time, 0.005);
   EXPECT_EQ(c.output.probes, (std::vector<Gid>{0, 1}));
   ASSERT_EQ(c.walls.size(), 1u);

@@ -168,8 +168,12 @@ TEST_F(SeriesWriterTest, ReadableAfterEachAppendWhileTheWriterIsOpen) {
     // The bytes on disk alone, as a run killed now would leave them.
     const std::string snapshot = file("snapshot" + std::to_string(k) + ".h5");
     fs::copy_file(file("series.h5"), snapshot, fs::copy_options::overwrite_existing);
-    expect_rows(snapshot, k + 1, gids);
+    {
+      SCOPED_TRACE("snapshot");
+      expect_rows(snapshot, k + 1, gids);
+    }
     // And the live file, opened read-only in this process while the writer holds it.
+    SCOPED_TRACE("live");
     expect_rows(file("series.h5"), k + 1, gids);
   }
 }

@@ -87,7 +87,7 @@ TEST(ParticleStore, PackUnpackRoundTripsEveryField) {
   EXPECT_EQ(static_cast<int>(buf.size()), ParticleStore::packed_width());
   int width = 0;
   for (const auto &f : ParticleStore::fields()) width += f.width;
-  EXPECT_EQ(width, 27);
+  EXPECT_EQ(width, 31); // 1+1+1+1+1+3+3+4+3+3+3+3+1+3
   expect_same(ParticleStore::unpack(buf), s.get(0));
   EXPECT_THROW(ParticleStore::unpack(std::span<const Real>(buf.data(), 5)), Error);
 }

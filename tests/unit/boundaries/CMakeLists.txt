@@ -1,0 +1,1 @@
+polydem_unit_tests(boundaries polydem::boundaries)

@@ -1,0 +1,587 @@
+// Per-contact forces (polydem/interactions/pair_forces.hpp, contact_radius.hpp): the contact radius
+// of each feature type in closed form; a vertex–face contact's normal force is the Hertz law with
+// R_c = 2ρ, pointing from B to A on A; the Mindlin tangential force with its history (created at
+// first touch, updated, with its dashpot while sticking, capped at μF_n); Newton's third law with torques on random
+// stone pairs from the detector; and the face–face area rule: a uniform overlap gives F_n(δ; R_c(A)) whatever the
+// number of corners of the overlap polygon, whose weights sum to 1.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "face_patch.hpp"
+#include "polydem/bench/pose_pairs.hpp"
+#include "polydem/contact/detector.hpp"
+#include "polydem/contact/packed_core.hpp"
+#include "polydem/geometry/factories.hpp"
+#include "polydem/geometry/shape_template.hpp"
+#include "polydem/geometry/voronoi.hpp"
+#include "polydem/interactions/contact_radius.hpp"
+#include "polydem/interactions/pair_forces.hpp"
+#include "polydem/laws/damping.hpp"
+#include "polydem/laws/normal.hpp"
+#include "polydem/laws/tangential.hpp"
+#include "random_pose.hpp"
+
+using namespace polydem;
+using namespace polydem::interactions;
+using contact::ContactType;
+using contact::FeatureContact;
+using contact::FeatureKind;
+
+namespace {
+
+constexpr Real kPi = std::numbers::pi_v<Real>;
+
+Real rel(Real got, Real want) { return std::abs(got - want) / std::abs(want); }
+
+// ---------------------------------------------------------------------------------------------------
+// contact_radius
+
+TEST(ContactRadius, VertexVertexOfEqualSpheresIsTheirRadius) {
+  for (const Real r : {1e-4, 0.012, 0.5, 3.0})
+    EXPECT_LE(rel(contact_radius(ContactType::VertexVertex, FeatureKind::Vertex, r, r), r), 1e-15);
+  // Unequal spheres: R_c = 2 R* with 1/R* = 1/ρ_a + 1/ρ_b.
+  EXPECT_LE(rel(contact_radius(ContactType::VertexVertex, FeatureKind::Vertex, 0.01, 0.03), 2 / (1 / 0.01 + 1 / 0.03)),
+            1e-15);
+}
+
+TEST(ContactRadius, VertexFaceIsTwiceTheVertexRadiusInEitherRole) {
+  for (const Real r : {1e-4, 0.012, 0.5}) {
+    EXPECT_EQ(contact_radius(ContactType::VertexFace, FeatureKind::Vertex, r, 7 * r), 2 * r);
+    EXPECT_EQ(contact_radius(ContactType::VertexFace, FeatureKind::Face, 7 * r, r), 2 * r);
+  }
+}
+
+TEST(ContactRadius, VertexEdgeAndEdgeEdgeAreSymmetricInTheRolesAndMatchJohnson) {
+  test::Rng rng(8);
+  for (int k = 0; k < 200; ++k) {
+    const Real rv = std::exp(test::uniform(rng, -9, 0)), re = std::exp(test::uniform(rng, -9, 0));
+    const Real ve = contact_radius(ContactType::VertexEdge, FeatureKind::Vertex, rv, re);
+    EXPECT_EQ(ve, contact_radius(ContactType::VertexEdge, FeatureKind::Edge, re, rv)) << rv << " " << re;
+    // Sphere ρ_v on a cylinder ρ_e: principal relative curvatures 1/ρ_v + 1/ρ_e (across the axis)
+    // and 1/ρ_v (along it); R* = √(R′R″), R_c = 2R*.
+    const Real r1 = 1 / (1 / rv + 1 / re), r2 = rv;
+    EXPECT_LE(rel(ve, 2 * std::sqrt(r1 * r2)), 1e-14);
+    // Crossed cylinders (perpendicular): R′ = ρ_a, R″ = ρ_b.
+    const Real ee = contact_radius(ContactType::EdgeEdge, FeatureKind::Edge, rv, re);
+    EXPECT_EQ(ee, contact_radius(ContactType::EdgeEdge, FeatureKind::Edge, re, rv));
+    EXPECT_LE(rel(ee, 2 * std::sqrt(rv * re)), 1e-15);
+  }
+}
+
+TEST(ContactRadius, SpheresAndCylindersOfInfiniteRadiusBecomeAPlane) {
+  const Real r = 0.01, big = 1e10 * r;
+  const Real vf = contact_radius(ContactType::VertexFace, FeatureKind::Vertex, r, 0);
+  EXPECT_LE(rel(contact_radius(ContactType::VertexVertex, FeatureKind::Vertex, r, big), vf), 1e-9);
+  EXPECT_LE(rel(contact_radius(ContactType::VertexEdge, FeatureKind::Vertex, r, big), vf), 1e-9);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Bodies for the detector
+
+struct Body {
+  geometry::ShapeTemplate shape;
+  contact::PackedCore packed;
+  Body(geometry::ConvexCore core, Real radius)
+      : shape(geometry::make_template("test", std::move(core), radius)), packed(shape.core, radius) {}
+  explicit Body(geometry::ShapeTemplate t) : shape(std::move(t)), packed(shape.core, shape.radius) {}
+  contact::CoreView view() const { return packed.view(); }
+};
+
+std::vector<FeatureContact> detect(const Body &a, const contact::Pose &pa, const Body &b, const contact::Pose &pb) {
+  std::vector<FeatureContact> buf(contact::kMaxPairContacts);
+  contact::ContactBuffer out{buf.data(), contact::kMaxPairContacts, 0, contact::DetectStatus::Ok};
+  contact::detect_reference(a.view(), pa, b.view(), pb, contact::DetectorOptions(), out);
+  EXPECT_EQ(out.status, contact::DetectStatus::Ok);
+  buf.resize(out.count);
+  return buf;
+}
+
+laws::PairLaw granite_law(Real friction = 0.5, Real restitution = 0.5) {
+  const laws::Material m{"granite", 2600, 2e10, 0.25, friction, restitution};
+  return laws::mix(m, m);
+}
+
+PairSetup make_setup(const laws::PairLaw &law, Real rho_a, Real rho_b, Real dt = 1e-6) {
+  PairSetup s;
+  s.law = &law;
+  s.m_eff = 0.01;
+  s.rho_a = rho_a;
+  s.rho_b = rho_b;
+  s.dt = dt;
+  s.gid_a = 3;
+  s.gid_b = 8;
+  s.overlap_scale = std::min(rho_a, rho_b);
+  return s;
+}
+
+/// One step of a pair's forces as the World does it.
+PairResult evaluate(const std::vector<FeatureContact> &c, const PairSetup &s, ContactHistory &h) {
+  PairResult r;
+  h.begin_step();
+  pair_forces(c, s, h, r);
+  h.end_step();
+  return r;
+}
+
+/// A sphere (A, radius ρ_s) resting with overlap δ on a random interior point of face f of a box
+/// (B, at the origin, orientation q): the box, the sphere's pose and the face's outward normal.
+struct SphereOnFace {
+  contact::Pose sphere, box;
+  Vec3 normal; ///< B's face normal (world), from B towards A
+};
+
+SphereOnFace sphere_on_face(const Body &box, Real rho_s, Real overlap, test::Rng &rng) {
+  const contact::CoreView v = box.view();
+  SphereOnFace out;
+  out.box = {{0.01, -0.02, 0.03}, test::random_rotation(rng), 1};
+  const int f = static_cast<int>(test::uniform(rng, 0, v.num_faces - 1e-9));
+  out.normal = rotate(out.box.q, v.face_normals[f]);
+  Vec3 p{0, 0, 0};
+  Real wsum = 0;
+  for (int k = v.face_offsets[f]; k < v.face_offsets[f + 1]; ++k) { // a strict convex combination
+    const Real w = test::uniform(rng, 0.2, 1);
+    p += w * v.vertices[v.face_vertices[k]];
+    wsum += w;
+  }
+  p = out.box.x + rotate(out.box.q, p / wsum);
+  out.sphere = {p + (rho_s + v.radius - overlap) * out.normal, test::random_rotation(rng), 1};
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Normal force of one vertex–face contact
+
+TEST(PairForces, VertexFaceNormalForceIsHertzWithTwiceTheVertexRadiusFromBToA) {
+  const laws::PairLaw law = granite_law();
+  const Real rho_s = 0.006, rho_b = 0.002;
+  const Body sphere(geometry::point_core(), rho_s), box(geometry::box_core(0.05, 0.04, 0.03), rho_b);
+  test::Rng rng(12);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Real overlap = std::exp(test::uniform(rng, std::log(1e-7), std::log(1e-3)));
+    const SphereOnFace g = sphere_on_face(box, rho_s, overlap, rng);
+    const Real want = laws::hertz_force(law.k_hertz, 2 * rho_s, overlap);
+    // The sphere as A (its vertex on B's face), then as B (A's face under B's vertex).
+    for (const bool sphere_is_a : {true, false}) {
+      const std::vector<FeatureContact> c =
+          sphere_is_a ? detect(sphere, g.sphere, box, g.box) : detect(box, g.box, sphere, g.sphere);
+      ASSERT_EQ(c.size(), 1u);
+      ASSERT_EQ(c[0].type, ContactType::VertexFace);
+      EXPECT_EQ(c[0].kind_a, sphere_is_a ? FeatureKind::Vertex : FeatureKind::Face);
+      EXPECT_LE(std::abs(c[0].overlap - overlap), 1e-15);
+      ContactHistory h;
+      const PairSetup s = sphere_is_a ? make_setup(law, rho_s, rho_b) : make_setup(law, rho_b, rho_s);
+      const PairResult r = evaluate(c, s, h);
+      EXPECT_EQ(r.contacts, 1);
+      const Real f = norm(r.force_a);
+      EXPECT_LE(rel(f, laws::hertz_force(law.k_hertz, 2 * rho_s, c[0].overlap)), 1e-12);
+      EXPECT_LE(rel(f, want), 1e-9); // the detector's δ to round-off
+      // On A, from B to A: along the face normal when A is the sphere, against it otherwise.
+      const Vec3 from_b_to_a = sphere_is_a ? g.normal : -g.normal;
+      EXPECT_LE(rel(dot(r.force_a, from_b_to_a), f), 1e-12);
+      EXPECT_LE(norm(cross(r.force_a, from_b_to_a)), 1e-12 * f);
+      EXPECT_LE(norm(r.force_a + f * c[0].normal), 1e-12 * f); // −F_n n, n from A to B
+      EXPECT_EQ(r.max_overlap, c[0].overlap);
+      EXPECT_EQ(r.max_overlap_ratio, c[0].overlap / s.overlap_scale);
+    }
+  }
+}
+
+TEST(PairForces, ApproachAddsTheRestitutionDamping) {
+  const laws::PairLaw law = granite_law(0.5, 0.4);
+  const Real rho_s = 0.006;
+  const Body sphere(geometry::point_core(), rho_s), box(geometry::box_core(0.05, 0.04, 0.03), 0.002);
+  test::Rng rng(13);
+  const SphereOnFace g = sphere_on_face(box, rho_s, 2e-5, rng);
+  const std::vector<FeatureContact> c = detect(sphere, g.sphere, box, g.box);
+  ASSERT_EQ(c.size(), 1u);
+  for (const Real rate : {0.3, -0.02, -5.0}) { // approaching, separating, separating fast (no pull)
+    PairSetup s = make_setup(law, rho_s, 0.002);
+    s.a.v = -rate * g.normal; // A moves towards B at δ̇ = rate
+    ContactHistory h;
+    const PairResult r = evaluate(c, s, h);
+    const Real k = law.k_hertz * std::sqrt(2 * rho_s), d = c[0].overlap;
+    const Real want =
+        std::max(0.0, k * std::pow(d, 1.5) + law.beta * std::sqrt(s.m_eff * k) * std::pow(d, 0.25) * rate);
+    if (want == 0) {
+      EXPECT_EQ(norm(r.force_a), 0);
+    } else {
+      EXPECT_LE(rel(dot(r.force_a, g.normal), want), 1e-12) << rate;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Tangential force and history
+
+TEST(PairForces, TangentialForceHistoryCreatedAtFirstTouchUpdatedAndCapped) {
+  const laws::PairLaw law = granite_law(0.5, 0.5);
+  const Real rho_s = 0.006, rho_b = 0.002, dt = 1e-6, overlap = 2e-5;
+  const Body sphere(geometry::point_core(), rho_s), box(geometry::box_core(0.05, 0.04, 0.03), rho_b);
+  test::Rng rng(14);
+  const SphereOnFace g = sphere_on_face(box, rho_s, overlap, rng);
+  const std::vector<FeatureContact> c = detect(sphere, g.sphere, box, g.box);
+  ASSERT_EQ(c.size(), 1u);
+  const Vec3 n = c[0].normal;
+  // B slides along the face: tangential relative velocity u (no normal part, no spin).
+  const Vec3 t = normalized(cross(n, test::random_unit(rng)));
+  const Real speed = 1e-3;
+  PairSetup s = make_setup(law, rho_s, rho_b, dt);
+  s.b.v = speed * t;
+  ContactHistory h;
+  EXPECT_EQ(h.size(), 0);
+  const Real f_n = laws::hertz_force(law.k_hertz, 2 * rho_s, c[0].overlap);
+  const Real k_t = laws::mindlin_stiffness_effective(law.g_star, law.e_star, f_n, 2 * rho_s);
+  Vec3 expect_t{0, 0, 0};
+  for (int step = 1; step <= 3; ++step) {
+    const PairResult r = evaluate(c, s, h);
+    ASSERT_EQ(h.size(), 1);
+    const ContactKey key = h.keys()[0];
+    EXPECT_EQ(key.gid_a, s.gid_a);
+    EXPECT_EQ(key.gid_b, s.gid_b);
+    EXPECT_EQ(key.kind_a, static_cast<std::uint8_t>(FeatureKind::Vertex));
+    EXPECT_EQ(key.kind_b, static_cast<std::uint8_t>(FeatureKind::Face));
+    EXPECT_EQ(key.id_a, c[0].id_a);
+    EXPECT_EQ(key.id_b, c[0].id_b);
+    const ContactState st = h.states()[0];
+    EXPECT_EQ(st.age, step);
+    // B moves along t relative to A: friction drags A along +t, growing by K_t Δt |u| a step.
+    expect_t += (k_t * dt * speed) * t;
+    EXPECT_LE(norm(st.tangential_force - expect_t), 1e-12 * norm(expect_t)) << "step " << step;
+    // Applied while sticking: the stored spring plus the dashpot c_t u, c_t = β √(m* K_t).
+    const Vec3 f_t = r.force_a + f_n * n; // the force on A minus its normal part
+    const Real c_t = law.beta * std::sqrt(s.m_eff * k_t);
+    ASSERT_GT(c_t, 0);
+    EXPECT_LE(norm(f_t - (st.tangential_force + (c_t * speed) * t)), 1e-12 * f_n);
+    EXPECT_LE(std::abs(dot(st.tangential_force, n)), 1e-15 * f_n);
+  }
+  EXPECT_LT(norm(expect_t) + law.beta * std::sqrt(s.m_eff * k_t) * speed, 0.1 * law.friction * f_n); // sticking
+  // Sliding fast: the force reaches the Coulomb limit μF_n along +t and stays there.
+  s.b.v = 10.0 * t;
+  for (int step = 0; step < 5; ++step) {
+    const PairResult r = evaluate(c, s, h);
+    const Vec3 f_t = h.states()[0].tangential_force;
+    EXPECT_LE(rel(norm(f_t), law.friction * f_n), 1e-12) << "step " << step;
+    EXPECT_LE(norm(normalized(f_t) - t), 1e-9);
+    EXPECT_LE(norm(r.force_a + f_n * n - f_t), 1e-12 * f_n);
+  }
+  EXPECT_EQ(h.states()[0].age, 8);
+  // Contact lost: the history entry is dropped; touching again starts from zero.
+  evaluate({}, s, h);
+  EXPECT_EQ(h.size(), 0);
+  s.b.v = speed * t;
+  evaluate(c, s, h);
+  ASSERT_EQ(h.size(), 1);
+  EXPECT_EQ(h.states()[0].age, 1);
+  EXPECT_LE(norm(h.states()[0].tangential_force - (k_t * dt * speed) * t), 1e-12 * k_t * dt * speed);
+}
+
+TEST(PairForces, StoredTangentialForceIsTurnedIntoTheNewTangentPlane) {
+  const laws::PairLaw law = granite_law(0.5, 0.5);
+  const Real rho_s = 0.006, rho_b = 0.002;
+  const Body sphere(geometry::point_core(), rho_s), box(geometry::box_core(0.05, 0.04, 0.03), rho_b);
+  test::Rng rng(15);
+  const SphereOnFace g = sphere_on_face(box, rho_s, 3e-5, rng);
+  const std::vector<FeatureContact> c = detect(sphere, g.sphere, box, g.box);
+  ASSERT_EQ(c.size(), 1u);
+  const Vec3 n = c[0].normal, t = normalized(cross(n, test::random_unit(rng)));
+  const Real f_n = laws::hertz_force(law.k_hertz, 2 * rho_s, c[0].overlap);
+  ContactHistory h; // a stored force partly out of the tangent plane (the contact frame turned)
+  const Vec3 stored = 0.1 * f_n * normalized(t + 0.3 * n);
+  h.begin_step();
+  h.update({3, 8, 0, 2, c[0].id_a, c[0].id_b}, {stored, 4});
+  h.end_step();
+  const PairResult r = evaluate(c, make_setup(law, rho_s, rho_b), h); // no motion
+  const Vec3 f_t = h.states()[0].tangential_force;
+  EXPECT_EQ(h.states()[0].age, 5);
+  EXPECT_LE(norm(f_t - norm(stored) * t), 1e-12 * norm(stored)); // magnitude kept, ⊥ n
+  EXPECT_LE(norm(r.force_a + f_n * n - f_t), 1e-12 * f_n);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Newton's third law on random pairs from the detector
+
+geometry::ShapeTemplate stone(int k, Real diameter) {
+  geometry::VoronoiOptions opt;
+  opt.seed = 5;
+  opt.count = 4;
+  const geometry::ShapeTemplate unit = geometry::voronoi_shapes(opt)[k];
+  geometry::ConvexCore core = unit.core;
+  for (Vec3 &v : core.vertices) v = diameter * v;
+  return geometry::make_template("stone", core, diameter * unit.radius);
+}
+
+TEST(PairForces, ForcesAndTorquesBalanceAboutACommonPoint) {
+  const laws::PairLaw law = granite_law(0.4, 0.6);
+  std::vector<Body> bodies;
+  for (int k = 0; k < 4; ++k) bodies.emplace_back(stone(k, 0.02 + 0.005 * k));
+  const Body box(geometry::box_core(0.024, 0.02, 0.016), 0.001); // unequal edges: axes stay x, y, z
+  Vec3 half{0, 0, 0};
+  for (const Vec3 &v : box.shape.core.vertices)
+    half = {std::max(half.x, v.x), std::max(half.y, v.y), std::max(half.z, v.z)};
+  test::Rng rng(16);
+  int face_face = 0, multi = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const bool boxes = trial % 6 == 5; // two boxes face to face, offset sideways: a face–face contact
+    const Body &a = boxes ? box : bodies[trial % 4], &b = boxes ? box : bodies[(trial / 4) % 4];
+    contact::Pose pa{{0.3, -0.2, 0.1}, test::random_rotation(rng), 1}, pb{{0, 0, 0}, test::random_rotation(rng), 1};
+    if (boxes) {
+      const Real dx = test::uniform(rng, -0.5, 0.5) * half.x, dy = test::uniform(rng, -0.5, 0.5) * half.y;
+      const Real gap = 2 * half.z + 2 * box.shape.radius - test::uniform(rng, 1e-6, 3e-4);
+      pa.q = pb.q = Quat::identity();
+      pb.x = pa.x + Vec3{dx, dy, gap};
+    } else {
+      const Real reach = a.shape.bounding_radius + b.shape.bounding_radius;
+      const Real overlap = test::uniform(rng, 0.01, 0.5) * std::min(a.shape.radius, b.shape.radius);
+      pb = bench::place_at_distance(a.view(), pa, b.view(), pb, {0, 0, 0}, test::random_unit(rng),
+                                    a.shape.radius + b.shape.radius - overlap, reach);
+    }
+    const std::vector<FeatureContact> c = detect(a, pa, b, pb);
+    ASSERT_FALSE(c.empty()) << "trial " << trial;
+    if (boxes) {
+      ASSERT_TRUE(std::all_of(c.begin(), c.end(), [](const FeatureContact &x) { return x.face_face; }));
+      ++face_face;
+    }
+    multi += c.size() > 1;
+    PairSetup s = make_setup(law, a.shape.radius, b.shape.radius);
+    s.a = {test::random_in_ball(rng, 0.5), test::random_in_ball(rng, 20)};
+    s.b = {test::random_in_ball(rng, 0.5), test::random_in_ball(rng, 20)};
+    ContactHistory h;
+    PairResult r;
+    for (int step = 0; step < 3; ++step) r = evaluate(c, s, h); // with tangential history
+    const Vec3 f_a = r.force_a, f_b = -r.force_a;               // the World applies −F_a to B
+    ASSERT_GT(norm(f_a), 0) << "trial " << trial;
+    const Real scale = norm(f_a) * (norm(pa.x) + norm(pb.x) + 0.05);
+    // About the origin (x_a, x_b ≠ 0) and about an arbitrary point P.
+    for (const Vec3 &p : {Vec3{0, 0, 0}, Vec3{-1.5, 2.0, 0.7}}) {
+      const Vec3 total = r.torque_a + cross(pa.x - p, f_a) + r.torque_b + cross(pb.x - p, f_b);
+      EXPECT_LE(norm(total), 1e-12 * (scale + norm(p) * norm(f_a))) << "trial " << trial;
+    }
+  }
+  EXPECT_EQ(face_face, 10);
+  EXPECT_GE(multi, face_face); // the face–face pairs: several corners each
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Face–face: the area rule
+
+struct Polygon {
+  std::vector<Vec3> corners; ///< in the plane z = 0 of the patch frame
+};
+
+/// Shoelace area of a convex polygon given in any order (sorted about its vertex mean).
+Real convex_area(std::vector<Vec3> p) {
+  Vec3 m{0, 0, 0};
+  for (const Vec3 &c : p) m += c;
+  m = m / static_cast<Real>(p.size());
+  std::sort(p.begin(), p.end(), [&](const Vec3 &x, const Vec3 &y) {
+    return std::atan2(x.y - m.y, x.x - m.x) < std::atan2(y.y - m.y, y.x - m.x);
+  });
+  Real a = 0;
+  for (size_t k = 0; k < p.size(); ++k) {
+    const Vec3 &u = p[k], &v = p[(k + 1) % p.size()];
+    a += u.x * v.y - v.x * u.y;
+  }
+  return std::abs(a) / 2;
+}
+
+/// The face–face corner contacts of a flat polygon posed by (q, origin), uniform overlap δ; A's
+/// centre below the plane, B's above; corners handed over in a shuffled order.
+std::vector<FeatureContact> patch_contacts(const std::vector<Vec3> &poly, const Quat &q, const Vec3 &origin,
+                                           Real overlap, test::Rng &rng) {
+  const Vec3 n = rotate(q, Vec3{0, 0, 1});
+  const Vec3 xa = origin - 0.011 * n + rotate(q, Vec3{0.001, -0.002, 0}), xb = origin + 0.013 * n;
+  std::vector<FeatureContact> out;
+  for (size_t k = 0; k < poly.size(); ++k) {
+    FeatureContact c;
+    c.kind_a = k % 2 ? FeatureKind::Vertex : FeatureKind::Edge;
+    c.kind_b = k % 2 ? FeatureKind::Face : FeatureKind::Edge;
+    c.type = k % 2 ? ContactType::VertexFace : ContactType::EdgeEdge;
+    c.id_a = static_cast<int>(k);
+    c.id_b = static_cast<int>(2 * k);
+    c.face_face = true;
+    c.face_a = 4;
+    c.face_b = 1;
+    c.normal = n;
+    c.overlap = overlap;
+    c.point = origin + rotate(q, poly[k]);
+    c.lever_a = c.point - xa;
+    c.lever_b = c.point - xb;
+    out.push_back(c);
+  }
+  for (size_t k = out.size() - 1; k > 0; --k)
+    std::swap(out[k], out[static_cast<size_t>(test::uniform(rng, 0, static_cast<Real>(k + 1) - 1e-9))]);
+  return out;
+}
+
+std::vector<Vec3> square(Real side) {
+  const Real h = side / 2;
+  return {{-h, -h, 0}, {h, -h, 0}, {h, h, 0}, {-h, h, 0}};
+}
+
+/// The square with 1–3 extra corners at random places along each side (collinear).
+std::vector<Vec3> square_with_extra_corners(Real side, test::Rng &rng) {
+  const std::vector<Vec3> sq = square(side);
+  std::vector<Vec3> out;
+  for (int k = 0; k < 4; ++k) {
+    out.push_back(sq[k]);
+    const int extra = 1 + static_cast<int>(test::uniform(rng, 0, 3 - 1e-9));
+    std::vector<Real> t;
+    for (int e = 0; e < extra; ++e) t.push_back(test::uniform(rng, 0.05, 0.95));
+    std::sort(t.begin(), t.end());
+    for (const Real s : t) out.push_back(sq[k] + s * (sq[(k + 1) % 4] - sq[k]));
+  }
+  return out;
+}
+
+/// The regular octagon of area `area`, turned by `angle` in its plane.
+std::vector<Vec3> octagon(Real area, Real angle) {
+  const Real r = std::sqrt(area / (2 * std::sqrt(2.0))); // area = 2√2 r² (circumradius r)
+  std::vector<Vec3> out;
+  for (int k = 0; k < 8; ++k) out.push_back({r * std::cos(angle + k * kPi / 4), r * std::sin(angle + k * kPi / 4), 0});
+  return out;
+}
+
+/// Total normal force of a pair's face–face contact at zero relative velocity.
+Real patch_force(const std::vector<FeatureContact> &c, const laws::PairLaw &law, Real rho) {
+  ContactHistory h;
+  const PairResult r = evaluate(c, make_setup(law, rho, rho), h);
+  EXPECT_EQ(r.contacts, 1); // one contact, whatever the number of corners
+  EXPECT_LE(norm(r.force_a + dot(-r.force_a, c[0].normal) * c[0].normal), 1e-15 * norm(r.force_a)); // no friction
+  return -dot(r.force_a, c[0].normal);
+}
+
+TEST(FaceFaceAreaRule, UniformOverlapForceIsIndependentOfTheNumberOfCorners) {
+  const laws::PairLaw law = granite_law();
+  const Real side = 0.02, rho = 1e-4, overlap = 1.5e-5, area = side * side;
+  const Real r_c = std::sqrt(area / kPi);
+  ASSERT_GT(r_c, 2 * rho); // the area, not the radius, sets R_c here
+  const Real want = laws::hertz_force(law.k_hertz, r_c, overlap);
+  test::Rng rng(21);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Quat q = test::random_rotation(rng);
+    const Vec3 origin = test::random_in_ball(rng, 1);
+    const std::vector<Vec3> shapes[3] = {square(side), square_with_extra_corners(side, rng),
+                                         octagon(area, test::uniform(rng, 0, kPi))};
+    for (const std::vector<Vec3> &poly : shapes) {
+      const std::vector<FeatureContact> c = patch_contacts(poly, q, origin, overlap, rng);
+      EXPECT_LE(rel(patch_force(c, law, rho), want), 1e-12) << poly.size() << " corners, trial " << trial;
+    }
+  }
+}
+
+TEST(FaceFaceAreaRule, ForceFollowsTheAreaOfAnyConvexPolygon) {
+  const laws::PairLaw law = granite_law();
+  const Real rho = 5e-4, overlap = 2e-5;
+  test::Rng rng(22);
+  int area_bound = 0, radius_bound = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    // Random convex polygon: 3–20 points on an ellipse (tiny ones: R_c = 2ρ wins).
+    const int n = 3 + trial % 18;
+    const Real a = (trial % 4 == 0 ? 1e-4 : 1e-2) * test::uniform(rng, 0.3, 1.5), b = a * test::uniform(rng, 0.2, 1);
+    std::vector<Real> angles;
+    for (int k = 0; k < n; ++k) angles.push_back(test::uniform(rng, 0, 2 * kPi));
+    std::vector<Vec3> poly;
+    for (const Real t : angles) poly.push_back({a * std::cos(t), b * std::sin(t), 0});
+    const Real area = convex_area(poly);
+    if (area < 1e-3 * a * b) continue; // nearly degenerate draw
+    const Real r_c = std::max(2 * rho, std::sqrt(area / kPi));
+    (r_c == 2 * rho ? radius_bound : area_bound)++;
+    const std::vector<FeatureContact> c =
+        patch_contacts(poly, test::random_rotation(rng), test::random_in_ball(rng, 1), overlap, rng);
+    EXPECT_LE(rel(patch_force(c, law, rho), laws::hertz_force(law.k_hertz, r_c, overlap)), 1e-12)
+        << n << " corners, area " << area;
+    FacePatch p;
+    make_face_patch(c, p);
+    EXPECT_EQ(p.n, n);
+    EXPECT_LE(rel(p.area, area), 1e-9) << n << " corners";
+  }
+  EXPECT_GT(area_bound, 20);
+  EXPECT_GT(radius_bound, 5);
+}
+
+TEST(FaceFaceAreaRule, WeightsArePositiveAndSumToOne) {
+  test::Rng rng(23);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<Vec3> poly;
+    if (trial % 3 == 0) {
+      poly = square_with_extra_corners(0.03, rng);
+    } else {
+      const int n = 3 + trial % 30;
+      for (int k = 0; k < n; ++k) {
+        const Real t = test::uniform(rng, 0, 2 * kPi);
+        poly.push_back({0.02 * std::cos(t), 0.01 * std::sin(t), 0});
+      }
+    }
+    const std::vector<FeatureContact> c =
+        patch_contacts(poly, test::random_rotation(rng), test::random_in_ball(rng, 1), 1e-5, rng);
+    FacePatch p;
+    make_face_patch(c, p);
+    ASSERT_EQ(p.n, static_cast<int>(poly.size()));
+    Real sum = 0;
+    for (int k = 0; k < p.n; ++k) {
+      EXPECT_GE(p.weight[k], 0);
+      sum += p.weight[k];
+    }
+    EXPECT_NEAR(sum, 1, 1e-14) << p.n << " corners";
+    EXPECT_LE(norm(p.normal - c[0].normal), 1e-15);
+    // Each corner's share is half the two fan triangles (vertex mean, corner, neighbour) at it.
+    const Vec3 n = c[0].normal, e1 = normalized(cross(n, Vec3{0.3, -0.5, 0.8})), e2 = cross(n, e1);
+    Vec3 mean{0, 0, 0};
+    for (const FeatureContact &x : c) mean += x.point;
+    mean = mean / static_cast<Real>(c.size());
+    std::vector<std::pair<Real, int>> by_angle;
+    for (int k = 0; k < p.n; ++k)
+      by_angle.emplace_back(std::atan2(dot(c[k].point - mean, e2), dot(c[k].point - mean, e1)), k);
+    std::sort(by_angle.begin(), by_angle.end());
+    std::vector<Real> fan(p.n), share(p.n);
+    Real area = 0;
+    for (int k = 0; k < p.n; ++k) {
+      const Vec3 u = c[by_angle[k].second].point - mean, v = c[by_angle[(k + 1) % p.n].second].point - mean;
+      fan[k] = std::abs(dot(cross(u, v), n)) / 2;
+      area += fan[k];
+    }
+    for (int k = 0; k < p.n; ++k) share[by_angle[k].second] = (fan[(k + p.n - 1) % p.n] + fan[k]) / (2 * area);
+    for (int k = 0; k < p.n; ++k) EXPECT_NEAR(p.weight[k], share[p.index[k]], 1e-12) << "corner " << p.index[k];
+    std::vector<int> seen(p.index, p.index + p.n); // every corner exactly once
+    std::sort(seen.begin(), seen.end());
+    for (int k = 0; k < p.n; ++k) EXPECT_EQ(seen[k], k);
+  }
+  // A square's four corners share it equally; so do eight corners at its corners and midpoints.
+  test::Rng r2(24);
+  std::vector<Vec3> eight = square(0.02);
+  for (int k = 0; k < 4; ++k) eight.push_back(0.5 * (eight[k] + eight[(k + 1) % 4]));
+  for (const auto &poly : {square(0.02), eight}) {
+    const std::vector<FeatureContact> c = patch_contacts(poly, test::random_rotation(r2), {0.1, 0.2, 0.3}, 1e-5, r2);
+    FacePatch p;
+    make_face_patch(c, p);
+    for (int k = 0; k < p.n; ++k) EXPECT_NEAR(p.weight[k], 1.0 / p.n, 1e-15);
+  }
+}
+
+TEST(FaceFaceAreaRule, OnePatchPlusSingleContactsInOnePair) {
+  const laws::PairLaw law = granite_law();
+  const Real rho = 1e-4, overlap = 1e-5;
+  test::Rng rng(25);
+  std::vector<FeatureContact> c = patch_contacts(square(0.02), Quat::identity(), {0, 0, 0}, overlap, rng);
+  FeatureContact single; // a vertex–vertex contact elsewhere on the pair
+  single.type = ContactType::VertexVertex;
+  single.normal = {0, 0, 1};
+  single.overlap = 4e-6;
+  single.point = {0.05, 0, 0};
+  single.lever_a = single.point - Vec3{0, 0, -0.011};
+  single.lever_b = single.point - Vec3{0, 0, 0.013};
+  c.insert(c.begin() + 2, single);
+  ContactHistory h;
+  const PairResult r = evaluate(c, make_setup(law, rho, rho), h);
+  EXPECT_EQ(r.contacts, 2);
+  const Real want = laws::hertz_force(law.k_hertz, std::sqrt(0.02 * 0.02 / kPi), overlap) +
+                    laws::hertz_force(law.k_hertz, rho, single.overlap); // VV of equal spheres: R_c = ρ
+  EXPECT_LE(rel(-r.force_a.z, want), 1e-12);
+}
+
+} // namespace
