@@ -9,7 +9,7 @@ namespace polydem::contact::detail {
 namespace {
 
 void append(const PairContext &ctx, FeatureKind ka, int ia, FeatureKind kb, int ib, ContactType type, const Vec3 &p_a,
-            const Vec3 &q_b, const Vec3 &n, Real dist, ContactBuffer &out) {
+            const Vec3 &q_b, const Vec3 &n, Real dist, bool tolerant, ContactBuffer &out) {
   if (out.count >= out.capacity) {
     out.status = DetectStatus::Overflow;
     return;
@@ -21,6 +21,7 @@ void append(const PairContext &ctx, FeatureKind ka, int ia, FeatureKind kb, int 
   c.kind_b = kb;
   c.id_b = ib;
   c.type = type;
+  c.tolerant = tolerant;
   c.distance = dist;
   c.overlap = ctx.reach - dist;
   // Midway between the two dilated surfaces along n: p + n r_A and q − n r_B (A's frame).
@@ -49,7 +50,9 @@ void accept_vertex_a(const PairContext &ctx, int i, const Vec3 &p_a, const Vec3 
   if (!(pr.dist > 0 && pr.dist < ctx.reach)) return;
   const Vec3 n = ctx.frame.dir_b_to_a((pr.q - p_b) / pr.dist);
   if (!vertex_cone_accepts(ctx.a, i, n, ctx.sin_tol)) return;
-  append(ctx, FeatureKind::Vertex, i, kb, ib, type_with_vertex(kb), p_a, ctx.frame.b_to_a(pr.q), n, pr.dist, out);
+  const bool tolerant = !vertex_cone_accepts(ctx.a, i, n, kStrictConeSin);
+  append(ctx, FeatureKind::Vertex, i, kb, ib, type_with_vertex(kb), p_a, ctx.frame.b_to_a(pr.q), n, pr.dist, tolerant,
+         out);
 }
 
 /// B's vertex at p_a (A frame) owned by A's feature with projection pr (A frame).
@@ -57,8 +60,10 @@ void accept_vertex_b(const PairContext &ctx, int j, const Vec3 &p_a, FeatureKind
                      ContactBuffer &out) {
   if (!(pr.dist > 0 && pr.dist < ctx.reach)) return;
   const Vec3 n = (p_a - pr.q) / pr.dist;
-  if (!vertex_cone_accepts(ctx.b, j, ctx.frame.dir_a_to_b(-n), ctx.sin_tol)) return;
-  append(ctx, ka, ia, FeatureKind::Vertex, j, type_with_vertex(ka), pr.q, p_a, n, pr.dist, out);
+  const Vec3 n_b = ctx.frame.dir_a_to_b(-n);
+  if (!vertex_cone_accepts(ctx.b, j, n_b, ctx.sin_tol)) return;
+  const bool tolerant = !vertex_cone_accepts(ctx.b, j, n_b, kStrictConeSin);
+  append(ctx, ka, ia, FeatureKind::Vertex, j, type_with_vertex(ka), pr.q, p_a, n, pr.dist, tolerant, out);
 }
 
 } // namespace
@@ -116,9 +121,12 @@ void edge_edge_contact(const PairContext &ctx, int ea, const MappedEdge &mb, Con
   const int eb = mb.id;
   if (!(pr.dist > 0 && pr.dist < ctx.reach)) return;
   const Vec3 n = (pr.pb - pr.pa) / pr.dist;
+  const Vec3 n_b = ctx.frame.dir_a_to_b(-n);
   if (!edge_cone_accepts(ctx.a, ea, n, ctx.sin_tol)) return;
-  if (!edge_cone_accepts(ctx.b, eb, ctx.frame.dir_a_to_b(-n), ctx.sin_tol)) return;
-  append(ctx, FeatureKind::Edge, ea, FeatureKind::Edge, eb, ContactType::EdgeEdge, pr.pa, pr.pb, n, pr.dist, out);
+  if (!edge_cone_accepts(ctx.b, eb, n_b, ctx.sin_tol)) return;
+  const bool tolerant = !edge_cone_accepts(ctx.a, ea, n, kStrictConeSin) || !edge_cone_accepts(ctx.b, eb, n_b, kStrictConeSin);
+  append(ctx, FeatureKind::Edge, ea, FeatureKind::Edge, eb, ContactType::EdgeEdge, pr.pa, pr.pb, n, pr.dist, tolerant,
+         out);
 }
 
 const int *iota_ids() {
@@ -138,6 +146,14 @@ void finish_contacts(const PairContext &ctx, ContactBuffer &out) {
   std::sort(out.contacts, out.contacts + out.count,
             [&](const FeatureContact &x, const FeatureContact &y) { return key(x) < key(y); });
   group_face_face(ctx, out);
+  drop_tolerant_singles(out);
+}
+
+void drop_tolerant_singles(ContactBuffer &out) {
+  int kept = 0;
+  for (int k = 0; k < out.count; ++k)
+    if (!out.contacts[k].tolerant || out.contacts[k].face_face) out.contacts[kept++] = out.contacts[k];
+  out.count = kept;
 }
 
 } // namespace polydem::contact::detail

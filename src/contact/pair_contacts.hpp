@@ -52,6 +52,9 @@ void edge_edge_contact(const PairContext &ctx, int ea, const MappedEdge &eb, Con
 
 /// Canonical order, then face–face grouping.
 void finish_contacts(const PairContext &ctx, ContactBuffer &out);
+/// Removes the contacts accepted only through the tolerance α that are not part of a face–face
+/// contact (detector.hpp), keeping the order.
+void drop_tolerant_singles(ContactBuffer &out);
 /// Marks the contacts that lie on one antiparallel face pair, three or more, as a face–face contact.
 void group_face_face(const PairContext &ctx, ContactBuffer &out);
 

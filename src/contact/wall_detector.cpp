@@ -1,12 +1,14 @@
 #include "polydem/contact/wall_detector.hpp"
 
+#include "pair_contacts.hpp"
 #include "polydem/contact/feature_tests.hpp"
 
 namespace polydem::contact {
 
 namespace {
 
-void append_wall_contact(const CoreView &a, const Pose &pa, const Wall &wall, int i, Real h, ContactBuffer &out) {
+void append_wall_contact(const CoreView &a, const Pose &pa, const Wall &wall, int i, Real h, bool tolerant,
+                         ContactBuffer &out) {
   if (out.count >= out.capacity) {
     out.status = DetectStatus::Overflow;
     return;
@@ -19,6 +21,7 @@ void append_wall_contact(const CoreView &a, const Pose &pa, const Wall &wall, in
   c.kind_b = FeatureKind::Face;
   c.id_b = 0;
   c.type = ContactType::VertexFace;
+  c.tolerant = tolerant;
   c.normal = -wall.normal;
   c.distance = h;
   c.overlap = reach - h;
@@ -66,9 +69,11 @@ void detect_wall(const CoreView &a, const Pose &pa, const Wall &wall, const Dete
       out.count = 0;
       return;
     }
-    if (h < reach && vertex_cone_accepts(a, i, toward_wall, opt.sin_tol())) append_wall_contact(a, pa, wall, i, h, out);
+    if (h < reach && vertex_cone_accepts(a, i, toward_wall, opt.sin_tol()))
+      append_wall_contact(a, pa, wall, i, h, !vertex_cone_accepts(a, i, toward_wall, kStrictConeSin), out);
   }
   group_wall_face(a, pa, wall, opt.cos_tol(), out);
+  detail::drop_tolerant_singles(out);
 }
 
 } // namespace polydem::contact

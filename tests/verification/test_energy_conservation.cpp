@@ -11,23 +11,22 @@
 //     R_c; World::elastic_energy()). The undamped Hertz force is −dU/dδ at fixed R_c, so velocity
 //     Verlet with the symplectic rotor conserves E up to a bounded error while R_c and the set of
 //     contacts stay put. Angular momentum is not conserved in a periodic box and is not tested.
-// The force law is discontinuous at two kinds of event: (1) a contact changing feature type
-// mid-collision changes R_c at fixed δ (vertex–face 2ρ ↔ vertex–edge √2ρ ↔ edge–edge 2ρ), so U
-// jumps by ~16 % of its value; (2) with the detector's angular tolerance α = 1e-2 a feature pair
-// within α of a normal-cone boundary is reported besides the exact closest pair, so a second
-// contact appears or vanishes with δ > 0 and U jumps by up to ~100 %. Both are a change of a
-// pair's set of contact keys while the pair stays in contact; such steps are flagged (from
-// World::history()) and their energy changes summed as "jumps". Tolerances:
-//   CI test:  E less the jumps drifts by ≤ 1e-5 E₀ (a contact's onset or end inside a step leaves
-//             an error ~U(v Δt) ~ 1e-8 E₀; ~1e3 of them random-walk to ~1e-7, measured 3e-7);
-//             no unflagged step changes E by more than 1e-6 E₀ (onset at δ₁ ≤ 2 m/s · Δt:
-//             U(δ₁) ≤ 6e-7 E₀; measured 8e-8); P as above (measured 5e-17); ≥ 300 contacts form
-//             (measured 507). An inconsistent force and U, a missing half kick or a torque error
-//             shows as changes ~U ~ 1e-3 E₀ within collisions and fails both bounds (U scaled by
-//             1.25 gives unflagged steps of 1e-5 E₀).
-//   long:     E itself drifts by ≤ 1e-4 E₀ over the 1e5 steps, the target for the engine. It
-//             FAILS while the discontinuities remain (measured 7.3e-4, jumps 5.9e-4 in 43 steps;
-//             7.8e-5 with α = 0, where only the ~10 R_c jumps remain).
+// The force law is discontinuous where a contact changes feature type mid-collision: R_c changes
+// at fixed δ (vertex–face 2ρ ↔ vertex–edge √2ρ ↔ edge–edge 2ρ, the curvature of the dilated
+// surface jumps between plane and cylinder), so U jumps by ~16 % of its value. (A second kind —
+// a feature pair within the detector's tolerance α of a normal-cone boundary reported besides
+// the exact closest pair — is gone since the detectors drop contacts accepted only through α
+// outside face–face contacts; it gave a drift of 7.3e-4.) Steps where a pair's set of contact
+// keys changes while the pair stays in contact are flagged (from World::history()) and their
+// energy changes summed as "jumps". Tolerances:
+//   • E itself drifts by ≤ 1e-4 E₀ over the 1e5 steps (the engine's target; measured 7.8e-5,
+//     of which −7.8e-5 from the jumps in 14 steps);
+//   • E less the jumps drifts by ≤ 1e-5 E₀ (a contact's onset or end inside a step leaves an
+//     error ~U(v Δt) ~ 1e-8 E₀; ~1e3 of them random-walk to ~1e-7, measured 4e-7); no unflagged
+//     step changes E by more than 1e-6 E₀ (onset at δ₁ ≤ 2 m/s · Δt: U(δ₁) ≤ 6e-7 E₀; measured
+//     8e-8); P as above (measured 6e-17); ≥ 300 contacts form (measured 490). An inconsistent
+//     force and U, a missing half kick or a torque error shows as changes ~U ~ 1e-3 E₀ within
+//     collisions and fails these bounds (U scaled by 1.25 gives unflagged steps of 1e-5 E₀).
 // World::elastic_energy() itself is checked against (2/5) K δ^{5/2} for a sphere pair and a
 // face–face contact (ElasticEnergyMatchesHertzPotential, 1e-9 relative).
 
@@ -203,18 +202,12 @@ Record run_gas(const Gas &g, long steps) {
 
 } // namespace
 
-TEST(EnergyConservationVerification, PeriodicGasConservesEnergyBetweenContactSetChanges) {
-  const Record r = run_gas(Gas{}, 100000);
-  EXPECT_GE(r.formed, 300) << "the gas must collide";
-  EXPECT_LE(r.smooth_drift, 1e-5);
-  EXPECT_LE(r.max_smooth_step, 1e-6);
-  EXPECT_LE(r.momentum, 1e-12);
-}
-
-TEST(LongEnergyConservationVerification, PeriodicGasTotalEnergyDriftBelow1e4) {
+TEST(EnergyConservationVerification, PeriodicGasConservesEnergyAndMomentum) {
   const Record r = run_gas(Gas{}, 100000);
   EXPECT_GE(r.formed, 300) << "the gas must collide";
   EXPECT_LE(r.drift, 1e-4) << "jumps at contact-set changes: " << r.jumps << " in " << r.flagged << " steps";
+  EXPECT_LE(r.smooth_drift, 1e-5);
+  EXPECT_LE(r.max_smooth_step, 1e-6);
   EXPECT_LE(r.momentum, 1e-12);
 }
 

@@ -8,6 +8,10 @@
 //                 vertex–vertex pairs come from the first rule only);
 //   edge–edge:    closest points strictly inside both non-parallel edges, the direction within α
 //                 of both edges' normal cones.
+// The tolerance α lets the corners of two nearly antiparallel faces all count, so that they form a
+// face–face contact; a contact accepted only through α (FeatureContact::tolerant) and not part of a
+// face–face contact is dropped, so that elsewhere each geometric contact is counted once (a vertex
+// near the edge of its cone would otherwise be reported with the edge–edge contact beside it).
 // Contacts are sorted canonically (type, then feature ids), so the output does not depend on the
 // order features are visited. Both detectors are pure (no allocation, no exceptions) and return
 // identical contact sets; the fast one prunes exactly and is warm-started from a per-pair cache.

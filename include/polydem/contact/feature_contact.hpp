@@ -24,6 +24,7 @@ struct FeatureContact {
   int id_a = -1, id_b = -1;
   ContactType type = ContactType::VertexVertex;
   bool face_face = false;
+  bool tolerant = false; ///< accepted only through the angular tolerance α (kept only in a face–face contact)
   int face_a = -1, face_b = -1;            ///< the face–face contact's faces, -1 otherwise
   Vec3 normal{0, 0, 0};                    ///< unit, world frame, from A to B
   Real distance = 0;                       ///< core distance d (m)
@@ -65,6 +66,10 @@ public:
 private:
   Real parallel_tol_, candidate_skin_, sin_tol_, cos_tol_;
 };
+
+/// The normal-cone slack (sin of the angle) within which a contact counts as strictly accepted: a
+/// few orders above round-off, so a direction on a cone's boundary is never lost to it.
+inline constexpr Real kStrictConeSin = 1e-9;
 
 /// Largest number of feature contacts one pair may produce with the detectors' buffers.
 inline constexpr int kMaxPairContacts = 64;
