@@ -124,7 +124,8 @@ void edge_edge_contact(const PairContext &ctx, int ea, const MappedEdge &mb, Con
   const Vec3 n_b = ctx.frame.dir_a_to_b(-n);
   if (!edge_cone_accepts(ctx.a, ea, n, ctx.sin_tol)) return;
   if (!edge_cone_accepts(ctx.b, eb, n_b, ctx.sin_tol)) return;
-  const bool tolerant = !edge_cone_accepts(ctx.a, ea, n, kStrictConeSin) || !edge_cone_accepts(ctx.b, eb, n_b, kStrictConeSin);
+  const bool tolerant =
+      !edge_cone_accepts(ctx.a, ea, n, kStrictConeSin) || !edge_cone_accepts(ctx.b, eb, n_b, kStrictConeSin);
   append(ctx, FeatureKind::Edge, ea, FeatureKind::Edge, eb, ContactType::EdgeEdge, pr.pa, pr.pb, n, pr.dist, tolerant,
          out);
 }

@@ -73,8 +73,8 @@ void face_face_contact(std::span<const FeatureContact> contacts, const PairSetup
   for (int k = 0; k < patch.n; ++k) {
     const FeatureContact &c = contacts[patch.index[k]];
     v_rel[k] = relative_velocity(s, c.lever_a, c.lever_b);
-    f_n[k] = patch.weight[k] * laws::damped_hertz_force(s.law->k_hertz, r_c, s.law->beta, s.m_eff, c.overlap,
-                                                        -dot(v_rel[k], c.normal));
+    f_n[k] = patch.weight[k] *
+             laws::damped_hertz_force(s.law->k_hertz, r_c, s.law->beta, s.m_eff, c.overlap, -dot(v_rel[k], c.normal));
     f_total += f_n[k];
   }
   // The patch's tangential stiffness K_t(Σ F_n, R_c), shared among the corners by their weights.

@@ -17,7 +17,8 @@ std::string axes(const std::array<bool, 3> &p) {
 
 int free_bodies(const World &w) {
   int n = 0;
-  for (int i = 0; i < w.store().n_owned(); ++i) n += integration::motion_of(w.store().flags[i]) == integration::Motion::Free;
+  for (int i = 0; i < w.store().n_owned(); ++i)
+    n += integration::motion_of(w.store().flags[i]) == integration::Motion::Free;
   return n;
 }
 
@@ -70,8 +71,8 @@ void print_phase_table(RunLog &log, const World &w, double output_seconds, doubl
   log.line(fmt::format("  {:<14} {:>10} {:>7} {:>12}", "phase", "s", "%", "us/step"));
   const double steps = std::max<double>(1, static_cast<double>(w.steps()));
   const auto row = [&](const std::string &name, double s) {
-    log.line(fmt::format("  {:<14} {:>10.3f} {:>6.1f}% {:>12.2f}", name, s, wall_seconds > 0 ? 100 * s / wall_seconds : 0,
-                         1e6 * s / steps));
+    log.line(fmt::format("  {:<14} {:>10.3f} {:>6.1f}% {:>12.2f}", name, s,
+                         wall_seconds > 0 ? 100 * s / wall_seconds : 0, 1e6 * s / steps));
   };
   double accounted = output_seconds;
   for (int p = 0; p < static_cast<int>(Phase::Count); ++p) {
@@ -82,8 +83,8 @@ void print_phase_table(RunLog &log, const World &w, double output_seconds, doubl
   row("other", std::max(0.0, wall_seconds - accounted));
   row("total", wall_seconds);
   const double particle_steps = steps * w.store().n_owned();
-  log.line(fmt::format("  {:.4g} particle-steps/s, {} neighbour-list builds", wall_seconds > 0 ? particle_steps / wall_seconds : 0,
-                       w.neighbour_builds()));
+  log.line(fmt::format("  {:.4g} particle-steps/s, {} neighbour-list builds",
+                       wall_seconds > 0 ? particle_steps / wall_seconds : 0, w.neighbour_builds()));
 }
 
 } // namespace polydem::sim

@@ -25,7 +25,8 @@ TimeStepReport critical_time_step(const World &w) {
     const Real r_eq = scale * std::cbrt(3 * t.mass.volume / (4 * std::numbers::pi_v<Real>));
     r.rayleigh = std::min(r.rayleigh, laws::rayleigh_time_step(r_eq, mat.density, mat.shear_modulus, mat.poisson));
     const Real k_h = laws::hertz_modulus(mat.shear_modulus, mat.poisson), r_c = std::max(2 * rho, r_eq);
-    r.hertz = std::min(r.hertz, laws::hertz_oscillation_period(s.mass[i] / 2, k_h, r_c, rho) / std::numbers::pi_v<Real>);
+    r.hertz =
+        std::min(r.hertz, laws::hertz_oscillation_period(s.mass[i] / 2, k_h, r_c, rho) / std::numbers::pi_v<Real>);
   }
   r.critical = std::min(r.rayleigh, r.hertz);
   return r;
@@ -69,7 +70,8 @@ Setup build_setup(const io::RunConfig &cfg) {
   POLYDEM_VERIFY(std::isfinite(ts.critical), fmt::format("{}: no free particle: nothing to integrate", cfg.file));
   ts.dt = cfg.time.dt > 0 ? cfg.time.dt : cfg.time.dt_fraction * ts.critical;
   ts.above_critical = cfg.time.dt > ts.critical;
-  out.steps = cfg.time.steps > 0 ? cfg.time.steps : static_cast<std::int64_t>(std::ceil(cfg.time.end_time / ts.dt - 1e-9));
+  out.steps =
+      cfg.time.steps > 0 ? cfg.time.steps : static_cast<std::int64_t>(std::ceil(cfg.time.end_time / ts.dt - 1e-9));
 
   Options o;
   o.dt = ts.dt;

@@ -46,18 +46,18 @@ void check_placement(const World &w, const std::vector<std::string> &where, cons
       const Vec3 d = nearest_image(box, s.x[j] - s.x[i]);
       const Real reach = bound(i) + bound(j);
       if (norm2(d) >= reach * reach) continue;
-      contact::detect_reference(w.core_view(s.shape[i]), {{0, 0, 0}, s.q[i], s.scale[i]},
-                                w.core_view(s.shape[j]), {d, s.q[j], s.scale[j]}, opt, buf);
-      POLYDEM_VERIFY(!touching(buf), fmt::format("{} and {}: the two particles overlap at the start", where[i],
-                                                 where[j]));
+      contact::detect_reference(w.core_view(s.shape[i]), {{0, 0, 0}, s.q[i], s.scale[i]}, w.core_view(s.shape[j]),
+                                {d, s.q[j], s.scale[j]}, opt, buf);
+      POLYDEM_VERIFY(!touching(buf),
+                     fmt::format("{} and {}: the two particles overlap at the start", where[i], where[j]));
     }
   for (int i = 0; i < n; ++i)
     for (const WallInit &wall : w.walls()) {
       contact::detect_wall(w.core_view(s.shape[i]), {s.x[i], s.q[i], s.scale[i]}, wall.plane, opt, buf);
       const bool behind = dot(wall.plane.normal, s.x[i] - wall.plane.point) < 0;
-      POLYDEM_VERIFY(!behind && !touching(buf),
-                     fmt::format("{}: the particle touches or lies behind wall '{}' at the start", where[i],
-                                 wall.name));
+      POLYDEM_VERIFY(
+          !behind && !touching(buf),
+          fmt::format("{}: the particle touches or lies behind wall '{}' at the start", where[i], wall.name));
     }
 }
 

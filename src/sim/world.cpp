@@ -48,8 +48,8 @@ void World::set_pair_law(int a, int b, Real friction, Real restitution) {
 }
 
 int World::add_shape(geometry::ShapeTemplate t) {
-  POLYDEM_VERIFY(t.radius > 0, fmt::format("shape '{}': the dilation radius must be > 0 for dynamics, got {}",
-                                           t.name, t.radius));
+  POLYDEM_VERIFY(t.radius > 0,
+                 fmt::format("shape '{}': the dilation radius must be > 0 for dynamics, got {}", t.name, t.radius));
   shapes_.push_back(std::make_unique<Shape>(std::move(t)));
   return static_cast<int>(shapes_.size()) - 1;
 }

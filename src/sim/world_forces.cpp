@@ -49,8 +49,8 @@ void World::narrow_phase() {
                                  "intersect (overlap beyond both dilation radii); reduce the time step",
                                  steps_, time_, store_.gid[a], store_.gid[b]));
     POLYDEM_VERIFY(buf.status == contact::DetectStatus::Ok,
-                   fmt::format("particles gid {} and {}: more than {} feature contacts", store_.gid[a],
-                               store_.gid[b], contact::kMaxPairContacts));
+                   fmt::format("particles gid {} and {}: more than {} feature contacts", store_.gid[a], store_.gid[b],
+                               contact::kMaxPairContacts));
     append(contacts_buf_, buf);
     contact_offsets_.push_back(static_cast<int>(contacts_buf_.size()));
   }
@@ -135,8 +135,8 @@ std::string World::overlap_diagnostic(int pair, int wall) const {
     what = fmt::format("particle gid {} on wall '{}': overlap {:.4g} m > dilation radius {:.4g} m", store_.gid[i],
                        walls_[w].name, c.overlap, wall_setup(i, w).overlap_scale);
   }
-  return fmt::format("unstable at step {} (t = {:.6g} s): {} (δ/r = {:.3g}); reduce the time step", steps_, time_,
-                     what, max_ratio_);
+  return fmt::format("unstable at step {} (t = {:.6g} s): {} (δ/r = {:.3g}); reduce the time step", steps_, time_, what,
+                     max_ratio_);
 }
 
 Real World::elastic_energy() const {

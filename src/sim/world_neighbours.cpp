@@ -60,8 +60,9 @@ void World::build_pairs() {
     for (int k = 0; k < 3; ++k) dk[k] = static_cast<std::int8_t>(store_.image[b][k] - store_.image[a][k]);
     found.emplace_back(store_.gid[owner(a)], store_.gid[owner(b)], Pair{owner(a), owner(b), dk});
   }
-  std::sort(found.begin(), found.end(),
-            [](const auto &x, const auto &y) { return std::tie(std::get<0>(x), std::get<1>(x)) < std::tie(std::get<0>(y), std::get<1>(y)); });
+  std::sort(found.begin(), found.end(), [](const auto &x, const auto &y) {
+    return std::tie(std::get<0>(x), std::get<1>(x)) < std::tie(std::get<0>(y), std::get<1>(y));
+  });
   // Carry each surviving pair's narrow-phase cache over, matched by gids.
   std::vector<std::array<Gid, 2>> gids;
   std::vector<Pair> pairs;

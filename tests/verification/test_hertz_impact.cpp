@@ -54,7 +54,8 @@ Measured run(sim::World &w, Real radius, int other, bool wall) {
     }
   }
   m.contact_time = steps_in_contact * w.options().dt;
-  ::testing::Test::RecordProperty("measured", fmt::format("{:.6g} {:.6g} {:.6g} {:.6g}", m.max_overlap, m.max_force, m.contact_time, m.rebound_speed));
+  ::testing::Test::RecordProperty("measured", fmt::format("{:.6g} {:.6g} {:.6g} {:.6g}", m.max_overlap, m.max_force,
+                                                          m.contact_time, m.rebound_speed));
   return m;
 }
 
@@ -73,7 +74,8 @@ TEST(HertzImpactVerification, SphereSphereMatchesClosedForm) {
   const Real k = w.pair_law(0, 0).k_hertz * std::sqrt(r); // R_c = R
   const Theory th = theory(k, mass / 2, v0);
   const Measured m = run(w, r, 1, false);
-  ::testing::Test::RecordProperty("theory", fmt::format("{:.6g} {:.6g} {:.6g}", th.max_overlap, th.max_force, th.contact_time));
+  ::testing::Test::RecordProperty("theory",
+                                  fmt::format("{:.6g} {:.6g} {:.6g}", th.max_overlap, th.max_force, th.contact_time));
   EXPECT_NEAR(m.max_overlap, th.max_overlap, 0.01 * th.max_overlap);
   EXPECT_NEAR(m.max_force, th.max_force, 0.01 * th.max_force);
   EXPECT_NEAR(m.contact_time, th.contact_time, 0.01 * th.contact_time);

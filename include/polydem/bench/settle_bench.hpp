@@ -4,8 +4,8 @@
 // in x and y on a floor wall, under gravity with friction and damping. The stones start
 // unrotated on a lattice of their principal-frame boxes (1 % apart), falling at 1 m/s plus a
 // random velocity (|v| ≤ 0.5 m/s), in about three layers, so that after the warm-up (30 000
-// steps, 45 ms) they collide with each other and the floor throughout; the next `steps` are timed. dt = 0.2 × the critical
-// step (sim/setup.hpp).
+// steps, 45 ms) they collide with each other and the floor throughout; the next `steps` are timed. dt = 0.2 × the
+// critical step (sim/setup.hpp).
 
 #include <array>
 #include <cstdint>
@@ -23,10 +23,10 @@ struct SettleBenchOptions {
 
 struct SettleBenchResult {
   int particles = 0, steps = 0;
-  double seconds = 0;                 ///< wall time of the timed steps
+  double seconds = 0; ///< wall time of the timed steps
   double particle_steps_per_second = 0;
-  double contacts_per_particle = 0;   ///< at the end
-  double neighbour_builds = 0;        ///< during the timed steps
+  double contacts_per_particle = 0; ///< at the end
+  double neighbour_builds = 0;      ///< during the timed steps
   std::array<double, static_cast<int>(sim::Phase::Count)> phase_seconds{};
 };
 

@@ -24,12 +24,12 @@ struct FeatureContact {
   int id_a = -1, id_b = -1;
   ContactType type = ContactType::VertexVertex;
   bool face_face = false;
-  bool tolerant = false; ///< accepted only through the angular tolerance α (kept only in a face–face contact)
-  int face_a = -1, face_b = -1;            ///< the face–face contact's faces, -1 otherwise
-  Vec3 normal{0, 0, 0};                    ///< unit, world frame, from A to B
-  Real distance = 0;                       ///< core distance d (m)
-  Real overlap = 0;                        ///< δ = r_A + r_B − d (m)
-  Vec3 point{0, 0, 0};                     ///< world frame (m)
+  bool tolerant = false;        ///< accepted only through the angular tolerance α (kept only in a face–face contact)
+  int face_a = -1, face_b = -1; ///< the face–face contact's faces, -1 otherwise
+  Vec3 normal{0, 0, 0};         ///< unit, world frame, from A to B
+  Real distance = 0;            ///< core distance d (m)
+  Real overlap = 0;             ///< δ = r_A + r_B − d (m)
+  Vec3 point{0, 0, 0};          ///< world frame (m)
   Vec3 lever_a{0, 0, 0}, lever_b{0, 0, 0}; ///< point − centre of A, of B (m)
 };
 

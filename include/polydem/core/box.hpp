@@ -16,8 +16,7 @@ struct Box {
   /// k·L on the periodic axes (0 elsewhere): the shift of periodic image k.
   POLYDEM_HD Vec3 shift(const std::array<std::int8_t, 3> &k) const {
     const Vec3 l = length();
-    return {periodic[0] ? k[0] * l.x : Real(0), periodic[1] ? k[1] * l.y : Real(0),
-            periodic[2] ? k[2] * l.z : Real(0)};
+    return {periodic[0] ? k[0] * l.x : Real(0), periodic[1] ? k[1] * l.y : Real(0), periodic[2] ? k[2] * l.z : Real(0)};
   }
 };
 

@@ -18,9 +18,23 @@ struct RotorState {
   Vec3 pi; ///< angular momentum in the body frame (kg·m²/s)
 };
 
+/// cos x and sin x; below |x| = 1e-2 (a DEM step turns a body by ~1e-4 rad) by their Taylor series
+/// to x⁸ and x⁹, whose remainders (< 1e-22) lie far below round-off, else by the library.
+POLYDEM_HD inline void cos_sin(Real x, Real &c, Real &s) {
+  if (x < Real(1e-2) && x > Real(-1e-2)) {
+    const Real x2 = x * x;
+    c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56)));
+    s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42 * (1 - x2 / 72))));
+    return;
+  }
+  c = std::cos(x);
+  s = std::sin(x);
+}
+
 /// Rotation of the body about its own principal axis `axis` (0, 1, 2) by `angle` (rad).
 POLYDEM_HD inline void rotate_about_body_axis(RotorState &s, int axis, Real angle) {
-  const Real c = std::cos(Real(0.5) * angle), sn = std::sin(Real(0.5) * angle);
+  Real c, sn;
+  cos_sin(Real(0.5) * angle, c, sn);
   const Quat r{c, axis == 0 ? sn : Real(0), axis == 1 ? sn : Real(0), axis == 2 ? sn : Real(0)};
   s.q = s.q * r;
   // π ← rot_axis(−angle) π: components in the rotated body frame (double-angle forms of c, sn).

@@ -27,20 +27,20 @@ struct BodyKinematics {
 
 struct PairSetup {
   const laws::PairLaw *law = nullptr;
-  Real m_eff = 0;                 ///< effective mass m_a m_b/(m_a + m_b) (kg; a non-free body counts as infinite)
-  Real rho_a = 0, rho_b = 0;      ///< scaled dilation radii (m); a wall's surface counts as flat
+  Real m_eff = 0;            ///< effective mass m_a m_b/(m_a + m_b) (kg; a non-free body counts as infinite)
+  Real rho_a = 0, rho_b = 0; ///< scaled dilation radii (m); a wall's surface counts as flat
   BodyKinematics a, b;
   Real dt = 0;
-  Gid gid_a = 0, gid_b = 1;       ///< history key (gid_a < gid_b; a wall: its index as gid_b)
-  Real overlap_scale = 1;         ///< the radius r of the stability check δ/r (m)
+  Gid gid_a = 0, gid_b = 1; ///< history key (gid_a < gid_b; a wall: its index as gid_b)
+  Real overlap_scale = 1;   ///< the radius r of the stability check δ/r (m)
 };
 
 struct PairResult {
   Vec3 force_a{0, 0, 0}, torque_a{0, 0, 0}, torque_b{0, 0, 0};
-  int contacts = 0;            ///< force-bearing contacts (a face–face contact counts once)
-  Real max_overlap = 0;        ///< max δ over the pair's contacts (m)
-  Real max_overlap_ratio = 0;  ///< max δ/r over the pair's contacts
-  int worst = -1;              ///< the contact with that ratio
+  int contacts = 0;           ///< force-bearing contacts (a face–face contact counts once)
+  Real max_overlap = 0;       ///< max δ over the pair's contacts (m)
+  Real max_overlap_ratio = 0; ///< max δ/r over the pair's contacts
+  int worst = -1;             ///< the contact with that ratio
 };
 
 /// Evaluates every contact of one pair and stores their new states in `history`.

@@ -28,7 +28,7 @@ struct TimeStepReport {
 struct Setup {
   std::unique_ptr<World> world;
   TimeStepReport time_step;
-  std::int64_t steps = 0; ///< steps to run
+  std::int64_t steps = 0;               ///< steps to run
   std::vector<std::string> shape_names; ///< per template id ("stone#3" for Voronoi groups)
   std::vector<std::string> material_names;
 };

@@ -59,8 +59,8 @@ struct WallInit {
 struct Options {
   Real dt = 0;
   Vec3 gravity{0, 0, 0};
-  Box box;                ///< periodic axes wrap; open axes only bound the initial check
-  Real skin = 0;          ///< Verlet skin ε (m), > 0
+  Box box;       ///< periodic axes wrap; open axes only bound the initial check
+  Real skin = 0; ///< Verlet skin ε (m), > 0
   Real parallel_tol = 1e-2;
   bool reference_detector = false;
 };
@@ -101,9 +101,9 @@ public:
   std::int64_t steps() const { return steps_; }
   Real kinetic_translational() const;
   Real kinetic_rotational() const;
-  int contacts() const { return contacts_; }           ///< force-bearing contacts of the last force evaluation
+  int contacts() const { return contacts_; }            ///< force-bearing contacts of the last force evaluation
   Real max_overlap_ratio() const { return max_ratio_; } ///< max δ/r of the last force evaluation
-  Real max_overlap() const { return max_overlap_; }      ///< max δ (m) of the last force evaluation
+  Real max_overlap() const { return max_overlap_; }     ///< max δ (m) of the last force evaluation
   /// Elastic energy stored in the contacts of the last force evaluation (J; pair_elastic_energy).
   Real elastic_energy() const;
   std::int64_t neighbour_builds() const { return verlet_.builds(); }
@@ -115,8 +115,8 @@ public:
 private:
   struct Shape;
   struct Pair {
-    int a, b;                    ///< store indices, gid[a] < gid[b] (owned, or the owner of an image)
-    particles::Image dk;         ///< image of b minus image of a
+    int a, b;            ///< store indices, gid[a] < gid[b] (owned, or the owner of an image)
+    particles::Image dk; ///< image of b minus image of a
   };
   void integrate_first_half();
   void integrate_second_half();
@@ -146,8 +146,8 @@ private:
   particles::ParticleStore store_;
   neighbor::VerletList verlet_;
   std::vector<Vec3> x_at_build_, wall_at_build_;
-  std::vector<int> ghost_owner_;                  ///< owned index imaged by each ghost
-  std::vector<std::array<Gid, 2>> pair_gids_;     ///< (gid_a, gid_b) of pairs_, sorted
+  std::vector<int> ghost_owner_;              ///< owned index imaged by each ghost
+  std::vector<std::array<Gid, 2>> pair_gids_; ///< (gid_a, gid_b) of pairs_, sorted
   contact::DetectorOptions detector_;
   bool started_ = false;
 
