@@ -12,6 +12,7 @@
 #include "h5_read.hpp"
 #include "polydem/core/error.hpp"
 #include "polydem/io/final_writer.hpp"
+#include "scratch_dir_test.hpp"
 
 using namespace polydem;
 using namespace polydem::io;
@@ -22,26 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class FinalWriterTest : public ::testing::Test {
-protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("polydem_final_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string &name) const { return (dir_ / name).string(); }
-  template <class F> static std::string error_of(F f) {
-    try {
-      f();
-    } catch (const Error &e) {
-      return e.what();
-    }
-    return "";
-  }
-  fs::path dir_;
-};
+class FinalWriterTest : public polydem::test::ScratchDirTest {};
 
 Particle make(Gid g) {
   Particle p;
