@@ -151,10 +151,13 @@ ContactSpec read_contact(DeckTable &root) {
   ContactSpec c;
   if (!root.has("contact")) return c;
   DeckTable t = root.table("contact");
-  POLYDEM_VERIFY(!(t.has("skin") && t.has("skin_fraction")),
-                 fmt::format("{}: give at most one of skin and skin_fraction", t.where("skin_fraction")));
+  const int ways = t.has("skin") + t.has("skin_fraction") + t.has("skin_steps");
+  POLYDEM_VERIFY(ways <= 1, fmt::format("{}: give at most one of skin, skin_fraction and skin_steps",
+                                        t.where(t.has("skin_steps") ? "skin_steps" : "skin_fraction")));
   c.skin = t.real_or("skin", 0, positive("m"));
   c.skin_fraction = t.real_or("skin_fraction", c.skin_fraction, positive("of the smallest bounding radius"));
+  c.skin_steps = t.integer_or("skin_steps", 0, 1, 1000000);
+  c.skin_safety = t.real_or("skin_safety", c.skin_safety, Range{1, 100, false, false, "safety factor"});
   c.parallel_tol = t.real_or("parallel_tol", c.parallel_tol, Range{0, 0.785, false, false, "rad"});
   c.reference_detector = t.string_or("detector", "fast", {"fast", "reference"}) == "reference";
   t.finish();

@@ -34,8 +34,16 @@ TimeStepReport critical_time_step(const World &w) {
 
 namespace {
 
-Real skin_of(const io::ContactSpec &c, const World &w) {
+Real skin_of(const io::ContactSpec &c, const World &w, Real dt, const std::string &file) {
   if (c.skin > 0) return c.skin;
+  if (c.skin_steps > 0) {
+    Real v_max = 0;
+    for (int i = 0; i < w.store().n_owned(); ++i) v_max = std::max(v_max, norm(w.store().v[i]));
+    POLYDEM_VERIFY(v_max > 0, fmt::format("{}: contact.skin_steps chooses the skin from the fastest initial speed, "
+                                          "but every particle starts at rest; give contact.skin or skin_fraction",
+                                          file));
+    return neighbor::skin_from_velocity(c.skin_safety, v_max, dt, static_cast<int>(c.skin_steps));
+  }
   Real r_min = std::numeric_limits<Real>::infinity();
   for (int i = 0; i < w.store().n_owned(); ++i)
     r_min = std::min(r_min, w.store().scale[i] * w.shape(w.store().shape[i]).bounding_radius);
@@ -77,7 +85,7 @@ Setup build_setup(const io::RunConfig &cfg) {
   o.dt = ts.dt;
   o.gravity = cfg.gravity;
   o.box = {cfg.domain.lo, cfg.domain.hi, cfg.domain.periodic};
-  o.skin = skin_of(cfg.contact, w);
+  o.skin = skin_of(cfg.contact, w, ts.dt, cfg.file);
   o.parallel_tol = cfg.contact.parallel_tol;
   o.reference_detector = cfg.contact.reference_detector;
   w.set_options(o);

@@ -92,6 +92,10 @@ struct TimeSpec {
 struct ContactSpec {
   Real skin = 0; ///< Verlet skin ε (m); 0: skin_fraction of the smallest bounding radius
   Real skin_fraction = 0.2;
+  /// > 0: ε = skin_safety · v_max · dt · skin_steps (the seed's velocity-based choice, v_max the
+  /// fastest initial speed); only a way to choose ε, the ε/2 rebuild rule still keeps the list complete
+  std::int64_t skin_steps = 0;
+  Real skin_safety = 1.5;
   Real parallel_tol = 1e-2; ///< detector's angular tolerance (rad)
   bool reference_detector = false;
 };

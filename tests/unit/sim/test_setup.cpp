@@ -186,6 +186,23 @@ TEST(SetupTimeStep, DtFractionIsThatFractionOfTheCriticalStep) {
   EXPECT_EQ(s.steps, 10);
 }
 
+TEST(SetupSkin, VelocityBasedSkinIsTheDistanceTheFastestParticleCovers) {
+  io::RunConfig c = base();
+  c.particles.push_back(particle("cube", {0.02, 0.02, 0.02}, 1));
+  c.particles[0].velocity = {0.3, -0.4, 0}; // 0.5 m/s, the fastest
+  c.particles[1].velocity = {0, 0, 0.1};
+  c.contact.skin_steps = 40;
+  c.contact.skin_safety = 1.5;
+  const sim::Setup s = sim::build_setup(c);
+  EXPECT_DOUBLE_EQ(s.world->options().skin, 1.5 * 0.5 * s.time_step.dt * 40);
+}
+
+TEST(SetupSkin, VelocityBasedSkinNeedsAMovingParticle) {
+  io::RunConfig c = base();
+  c.contact.skin_steps = 40;
+  EXPECT_TRUE(has(error_of(c), "every particle starts at rest")) << error_of(c);
+}
+
 TEST(SetupTimeStep, ExplicitDtAboveTheCriticalStepIsFlagged) {
   io::RunConfig c = base();
   c.time.dt_fraction = 0;
