@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "polydem/core/error.hpp"
+#include "toml_writer.hpp"
 
 namespace polydem::io {
 
@@ -314,10 +315,6 @@ Deck::~Deck() = default;
 
 DeckTable Deck::root() { return DeckTable(*tree_, "", file_); }
 
-std::string Deck::resolved() const {
-  std::ostringstream os;
-  os << toml::toml_formatter(*tree_) << '\n';
-  return os.str();
-}
+std::string Deck::resolved() const { return detail::to_toml(*tree_); }
 
 } // namespace polydem::io

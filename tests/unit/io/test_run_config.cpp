@@ -324,6 +324,13 @@ TEST_F(RunConfigTest, SetOverridesAreAppliedAndAppearInTheResolvedDeck) {
   EXPECT_EQ(resolved["particles"][0]["shape"].value<std::string>(), "cube");
   // The resolved deck is itself a valid deck that reads back the same.
   EXPECT_EQ(read_run_config(write(c.resolved)).time.dt, 2e-6);
+  // Floats in their shortest exact form, and the text parses back to the same tree.
+  EXPECT_NE(c.resolved.find("friction = 0.3\n"), std::string::npos) << c.resolved;
+  EXPECT_EQ(c.resolved.find("00000000001"), std::string::npos) << c.resolved; // no 17-digit tails
+  toml::table original = toml::parse_file(file);
+  original["time"].as_table()->insert_or_assign("dt", 2e-6);
+  original["materials"]["granite"].as_table()->insert_or_assign("friction", 0.3);
+  EXPECT_EQ(resolved, original);
   // A bad overriding value is located by its --set.
   const std::string msg = error_of(file, {"time.dt=-1"});
   EXPECT_NE(msg.find("--set time.dt=-1: time.dt: expected a number > 0 (s), got -1"), std::string::npos) << msg;
