@@ -380,7 +380,7 @@ case_run_set_override() {
   expect_ok run deck.toml --set time.dt=2.5e-7 --set time.steps=8 -o "$work/b"
   grep -Eq '^time step  dt = 2\.5e-07 s = ' out || fail "banner lacks dt = 2.5e-07: $(grep 'time step' out)"
   grep -Eq '^run +8 steps to t = 2e-06 s' out || fail "banner lacks 8 steps: $(grep '^run' out)"
-  grep -Eq '^dt = 2\.4999999999999999e-07$' b/log.txt || fail "resolved deck lacks the overridden dt"
+  grep -Eq '^dt = 2\.5e-07$' b/log.txt || fail "resolved deck lacks the overridden dt (shortest form)"
   expect_error "--set time.dt=-1" run deck.toml --set time.dt=-1 -o "$work/c"
   expect_nothing_written "$work/c"
 }
@@ -407,6 +407,15 @@ assert len(s["step"][:]) == len(t) == len(s["ke_trans"][:])'
 
 case_run_missing_deck() {
   expect_error "no-such-deck.toml" run no-such-deck.toml -o "$work/o"
+  expect_nothing_written "$work/o"
+}
+
+case_run_parallel_refused() {
+  write_deck "$work/deck.toml"
+  rc=0
+  OMPI_COMM_WORLD_SIZE=4 "$polydem" run "$work/deck.toml" -o "$work/o" >out 2>err || rc=$?
+  [[ $rc -eq 1 ]] || fail "exited with $rc, expected 1"
+  grep -qF "launched on 4 processes" err || fail "stderr lacks the reason: $(cat err)"
   expect_nothing_written "$work/o"
 }
 
