@@ -13,6 +13,15 @@ Vec3 any_perpendicular(const Vec3 &n) {
   return normalized(cross(n, t));
 }
 
+/// A monotone stand-in for the polar angle of (x, y) in [0, 4) (the "diamond angle"): the same
+/// cyclic order as atan2, without its cost.
+Real pseudo_angle(Real x, Real y) {
+  const Real l1 = std::abs(x) + std::abs(y);
+  if (!(l1 > 0)) return 0;
+  if (y >= 0) return x >= 0 ? y / l1 : 1 - x / l1;
+  return x < 0 ? 2 - y / l1 : 3 + x / l1;
+}
+
 } // namespace
 
 void make_face_patch(std::span<const contact::FeatureContact> contacts, FacePatch &p) {
@@ -31,7 +40,7 @@ void make_face_patch(std::span<const contact::FeatureContact> contacts, FacePatc
   Real angle[contact::kMaxPairContacts];
   for (int k = 0; k < p.n; ++k) {
     const Vec3 d = contacts[p.index[k]].lever_a - centre;
-    angle[k] = std::atan2(dot(d, e2), dot(d, e1));
+    angle[k] = pseudo_angle(dot(d, e1), dot(d, e2));
   }
   int order[contact::kMaxPairContacts];
   for (int k = 0; k < p.n; ++k) order[k] = k;
