@@ -9,17 +9,9 @@
 #include "polydem/geometry/factories.hpp"
 #include "polydem/geometry/hull.hpp"
 #include "polydem/geometry/shape_template.hpp"
+#include "test_body.hpp"
 
 namespace polydem::test {
-
-struct Body {
-  geometry::ShapeTemplate shape;
-  contact::PackedCore packed;
-  Body(geometry::ConvexCore core, Real radius)
-      : shape(geometry::make_template("test", std::move(core), radius)), packed(shape.core, radius) {}
-  explicit Body(geometry::ShapeTemplate t) : shape(std::move(t)), packed(shape.core, shape.radius) {}
-  contact::CoreView view() const { return packed.view(); }
-};
 
 struct Detected {
   contact::DetectStatus status;

@@ -25,6 +25,7 @@
 #include "polydem/laws/normal.hpp"
 #include "polydem/laws/tangential.hpp"
 #include "random_pose.hpp"
+#include "test_body.hpp"
 
 using namespace polydem;
 using namespace polydem::interactions;
@@ -83,14 +84,7 @@ TEST(ContactRadius, SpheresAndCylindersOfInfiniteRadiusBecomeAPlane) {
 // ---------------------------------------------------------------------------------------------------
 // Bodies for the detector
 
-struct Body {
-  geometry::ShapeTemplate shape;
-  contact::PackedCore packed;
-  Body(geometry::ConvexCore core, Real radius)
-      : shape(geometry::make_template("test", std::move(core), radius)), packed(shape.core, radius) {}
-  explicit Body(geometry::ShapeTemplate t) : shape(std::move(t)), packed(shape.core, shape.radius) {}
-  contact::CoreView view() const { return packed.view(); }
-};
+using test::Body;
 
 std::vector<FeatureContact> detect(const Body &a, const contact::Pose &pa, const Body &b, const contact::Pose &pb) {
   std::vector<FeatureContact> buf(contact::kMaxPairContacts);
