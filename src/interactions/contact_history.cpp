@@ -42,10 +42,11 @@ void ContactHistory::update(int k, const ContactKey &key, const ContactState &s)
 }
 
 void ContactHistory::end_step() {
-  std::vector<ContactKey> keys;
-  std::vector<ContactState> states;
-  keys.reserve(keys_.size() + fresh_.size());
-  states.reserve(keys.capacity());
+  // Into the spare buffers, swapped in at the end: no allocation once the sizes have settled.
+  std::vector<ContactKey> &keys = spare_keys_;
+  std::vector<ContactState> &states = spare_states_;
+  keys.clear();
+  states.clear();
   std::sort(fresh_.begin(), fresh_.end(), [](const auto &x, const auto &y) { return x.first < y.first; });
   // Merge the surviving old entries with the new ones, both sorted.
   size_t f = 0;
@@ -60,8 +61,8 @@ void ContactHistory::end_step() {
       states.push_back(states_[k]);
     }
   }
-  keys_ = std::move(keys);
-  states_ = std::move(states);
+  keys_.swap(keys);
+  states_.swap(states);
   alive_.assign(keys_.size(), 0);
   fresh_.clear();
 }

@@ -51,6 +51,8 @@ private:
   std::vector<ContactState> states_;
   std::vector<char> alive_;
   std::vector<std::pair<ContactKey, ContactState>> fresh_;
+  std::vector<ContactKey> spare_keys_; ///< end_step's output buffers (swapped with keys_, states_)
+  std::vector<ContactState> spare_states_;
 };
 
 } // namespace polydem::interactions
