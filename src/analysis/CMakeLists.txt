@@ -1,0 +1,1 @@
+polydem_module(analysis DEPS polydem::core)
