@@ -1,1 +1,1 @@
-polydem_module(core DEPS fmt::fmt)
+polydem_module(core DEPS fmt::fmt Random123::Random123)

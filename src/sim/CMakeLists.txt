@@ -1,1 +1,1 @@
-polydem_module(sim DEPS polydem::boundaries polydem::interactions polydem::neighbor polydem::geometry polydem::io PRIVATE_DEPS Random123::Random123)
+polydem_module(sim DEPS polydem::boundaries polydem::interactions polydem::neighbor polydem::geometry polydem::io)

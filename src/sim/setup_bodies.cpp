@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "keyed_random.hpp"
+#include "polydem/core/keyed_random.hpp"
 #include "setup_internal.hpp"
 
 namespace polydem::sim::detail {

@@ -1,7 +1,7 @@
 #pragma once
 // Random numbers keyed by (seed, gid, purpose) with Random123 Philox: no RNG state, so a
 // particle's draws do not depend on how many others there are or in which order they are made
-// (DESIGN.md §4). Private to the sim module.
+// (DESIGN.md §4).
 
 #include <array>
 #include <cstdint>
@@ -10,9 +10,10 @@
 
 #include "polydem/core/config.hpp"
 
-namespace polydem::sim {
+namespace polydem {
 
-enum class Purpose : std::uint64_t { Orientation = 1, Velocity = 2 };
+/// What a draw is for: each purpose is its own stream.
+enum class Purpose : std::uint64_t { Orientation = 1, Velocity = 2, Size = 3 };
 
 /// Four uniforms in [0, 1).
 inline std::array<Real, 4> keyed_uniforms(std::uint64_t seed, Gid gid, Purpose purpose) {
@@ -25,4 +26,4 @@ inline std::array<Real, 4> keyed_uniforms(std::uint64_t seed, Gid gid, Purpose p
   return u;
 }
 
-} // namespace polydem::sim
+} // namespace polydem

@@ -1,0 +1,1 @@
+polydem_module(scenario DEPS polydem::core)
