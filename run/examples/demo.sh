@@ -10,6 +10,7 @@ out=out/demo
 mkdir -p "$out"
 echo "== polydem run: eight granite stones dropped on a steel floor (run/examples/settle.toml)"
 "$polydem" run run/examples/settle.toml -o "$out/settle"
+/usr/bin/python3 tools/post/plot_series.py "$out/settle/series.h5"
 echo
 echo "== 20 Voronoi ballast stones (unit equivalent diameter, dilation radius 5 %)"
 "$polydem" voronoi --count 20 --seed 1 --radius-fraction 0.05 | tee "$out/stones.txt"

@@ -35,7 +35,8 @@ set(cli_cases
     run_set_override
     run_unstable
     run_missing_deck
-    run_parallel_refused)
+    run_parallel_refused
+    plot_series)
 
 foreach(case IN LISTS cli_cases)
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:polydem> ${case})

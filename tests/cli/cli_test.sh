@@ -419,6 +419,18 @@ case_run_parallel_refused() {
   expect_nothing_written "$work/o"
 }
 
+case_plot_series() {
+  write_deck "$work/deck.toml"
+  expect_ok run "$work/deck.toml" -o "$work/o"
+  "$python" "$source_dir/tools/post/plot_series.py" "$work/o/series.h5" -o "$work/o/plot.png" >out 2>err ||
+    fail "plot_series failed: $(cat err)"
+  head -c 8 "$work/o/plot.png" | od -An -tx1 | grep -q "89 50 4e 47" || fail "plot.png is not a PNG"
+  rc=0
+  "$python" "$source_dir/tools/post/plot_series.py" "$work/deck.toml" >out 2>err || rc=$?
+  [[ $rc -ne 0 ]] || fail "a non-HDF5 input was accepted"
+  grep -q "plot_series: cannot read" err || fail "no clear error for a bad input: $(cat err)"
+}
+
 declare -F "case_$case_name" >/dev/null || fail "unknown case"
 "case_$case_name"
 echo "PASS [$case_name]"
