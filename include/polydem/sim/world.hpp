@@ -134,7 +134,6 @@ private:
   interactions::PairSetup pair_setup(int a, int b) const;
   interactions::PairSetup wall_setup(int i, int w) const;
   std::string overlap_diagnostic(int pair, int wall) const;
-  Real axis_mass(int i) const;
 
   std::vector<std::unique_ptr<Shape>> shapes_;
   std::vector<laws::Material> materials_;
