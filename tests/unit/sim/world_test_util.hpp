@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "polydem/geometry/factories.hpp"
+#include "polydem/geometry/shape_template.hpp"
 #include "polydem/geometry/voronoi.hpp"
 #include "polydem/sim/world.hpp"
 
