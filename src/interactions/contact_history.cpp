@@ -67,4 +67,22 @@ void ContactHistory::end_step() {
   fresh_.clear();
 }
 
+void ContactHistory::insert(const std::vector<Entry> &entries) {
+  if (entries.empty()) return;
+  std::vector<std::pair<ContactKey, ContactState>> all;
+  all.reserve(keys_.size() + entries.size());
+  for (size_t k = 0; k < keys_.size(); ++k) all.emplace_back(keys_[k], states_[k]);
+  for (const Entry &e : entries) all.emplace_back(e.key, e.state);
+  std::sort(all.begin(), all.end(), [](const auto &x, const auto &y) { return x.first < y.first; });
+  keys_.clear();
+  states_.clear();
+  for (size_t k = 0; k < all.size(); ++k) {
+    POLYDEM_VERIFY(k == 0 || all[k - 1].first < all[k].first,
+                   fmt::format("contact history: the contact of gids {} and {} arrived twice", all[k].first.gid_a,
+                               all[k].first.gid_b));
+    keys_.push_back(all[k].first);
+    states_.push_back(all[k].second);
+  }
+}
+
 } // namespace polydem::interactions

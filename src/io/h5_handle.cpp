@@ -104,6 +104,13 @@ Handle create_file(const std::string &path) {
   return Handle(check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), w, "create file"), H5Fclose);
 }
 
+Handle create_file(const std::string &path, MPI_Comm comm) {
+  const Where w{path, ""};
+  Handle fapl(check_id(H5Pcreate(H5P_FILE_ACCESS), w, "create a file-access list for"), H5Pclose);
+  check(H5Pset_fapl_mpio(fapl.get(), comm, MPI_INFO_NULL), w, "select the MPI-IO driver for");
+  return Handle(check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), w, "create file"), H5Fclose);
+}
+
 void create_group(const Handle &file, const std::string &path, const std::string &name) {
   const Where w{path, name};
   Handle g(check_id(H5Gcreate2(file.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), w, "create group"),
@@ -166,6 +173,62 @@ void write_array(const Handle &file, const std::string &path, const std::string 
   write_attribute(file, w, "units", std::string(units));
   dset.close(w);
   space.close(w);
+}
+
+namespace {
+
+/// The file selection of `rows` (ascending) of a rank-1 or rank-2 dataspace, element by element
+/// in row-major order (the order of the rows' data in memory).
+void select_rows(hid_t fspace, const Where &w, const std::vector<hsize_t> &dims, const std::vector<hsize_t> &rows) {
+  if (rows.empty()) {
+    check(H5Sselect_none(fspace), w, "select no rows of dataset");
+    return;
+  }
+  const hsize_t cols = dims.size() == 2 ? dims[1] : 1;
+  std::vector<hsize_t> coord;
+  coord.reserve(rows.size() * cols * dims.size());
+  for (hsize_t r : rows) {
+    if (dims.size() == 1)
+      coord.push_back(r);
+    else
+      for (hsize_t c = 0; c < cols; ++c) coord.insert(coord.end(), {r, c});
+  }
+  check(H5Sselect_elements(fspace, H5S_SELECT_SET, rows.size() * cols, coord.data()), w, "select the rows of dataset");
+}
+
+} // namespace
+
+void write_rows(const Handle &file, const std::string &path, const std::string &name, Kind kind,
+                const std::vector<hsize_t> &dims, const std::vector<hsize_t> &rows, const void *data,
+                const char *units) {
+  const Where w{path, name};
+  POLYDEM_VERIFY(dims.size() == 1 || dims.size() == 2,
+                 fmt::format("io: dataset '{}' in '{}' must have rank 1 or 2", name, path));
+  Handle fspace(check_id(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), w,
+                         "create the dataspace of dataset"),
+                H5Sclose);
+  Handle dset(check_id(H5Dcreate2(file.get(), name.c_str(), file_type(kind), fspace.get(), H5P_DEFAULT, H5P_DEFAULT,
+                                  H5P_DEFAULT),
+                       w, "create dataset"),
+              H5Dclose);
+  if (dims[0] > 0) { // the same on every rank: all write, or none
+    const hsize_t cols = dims.size() == 2 ? dims[1] : 1;
+    const hsize_t mdims = std::max<hsize_t>(rows.size() * cols, 1);
+    Handle mspace(check_id(H5Screate_simple(1, &mdims, nullptr), w, "create the memory dataspace of dataset"),
+                  H5Sclose);
+    if (rows.empty()) check(H5Sselect_none(mspace.get()), w, "select no rows of dataset");
+    select_rows(fspace.get(), w, dims, rows);
+    Handle dxpl(check_id(H5Pcreate(H5P_DATASET_XFER), w, "create a transfer list for dataset"), H5Pclose);
+    check(H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE), w, "select collective transfer for dataset");
+    const double none = 0; // HDF5 wants a buffer even when nothing is selected
+    check(H5Dwrite(dset.get(), mem_type(kind), mspace.get(), fspace.get(), dxpl.get(), rows.empty() ? &none : data), w,
+          "write dataset");
+    dxpl.close(w);
+    mspace.close(w);
+  }
+  write_attribute(file, w, "units", std::string(units));
+  dset.close(w);
+  fspace.close(w);
 }
 
 Appendable::Appendable(const Handle &file, const std::string &path, std::string name, Kind kind,

@@ -11,8 +11,13 @@
 //   reported once, in the exception. Every public io entry point that calls HDF5 holds one.
 // - The helpers create files, groups, attributes and datasets with every code checked. File
 //   types are explicit little-endian (I32LE, I64LE, IEEE F64LE); strings are variable-length UTF-8.
+// - create_file(path, comm) and write_rows() are collective (parallel HDF5, MPI-IO driver): every
+//   rank of the communicator calls them with the same arguments but its own rows.
 
 #include <hdf5.h>
+#ifndef H5_HAVE_PARALLEL
+#error "polydem needs a parallel HDF5 (its hdf5.h brings mpi.h and the MPI-IO driver)"
+#endif
 
 #include <string>
 #include <string_view>
@@ -80,6 +85,8 @@ hid_t mem_type(Kind k);  ///< the matching native type
 
 /// Creates (truncates) `path` with the default (sec2) driver.
 Handle create_file(const std::string &path);
+/// Collective over `comm`: creates (truncates) `path` with the MPI-IO driver (parallel HDF5).
+Handle create_file(const std::string &path, MPI_Comm comm);
 /// Creates the group `name` (absolute path in the file) and closes it.
 void create_group(const Handle &file, const std::string &path, const std::string &name);
 /// H5Fflush of the whole file (to the operating system; no fsync).
@@ -94,6 +101,14 @@ void write_attribute(const Handle &file, const Where &where, const char *name, s
 /// allowed), written at once from `data` (native, row-major) and given a `units` attribute.
 void write_array(const Handle &file, const std::string &path, const std::string &name, Kind kind,
                  const std::vector<hsize_t> &dims, const void *data, const char *units);
+
+/// Collective: a fixed-size contiguous dataset `name` of shape `dims` (rank 1 or 2; the same on
+/// every rank), of which this rank writes the rows `rows` (global row indices, ascending, no two
+/// ranks alike) from `data` (rows.size() rows, native, row-major) with a collective transfer. A
+/// rank with no rows selects none and still takes part. Gives the dataset a `units` attribute.
+void write_rows(const Handle &file, const std::string &path, const std::string &name, Kind kind,
+                const std::vector<hsize_t> &dims, const std::vector<hsize_t> &rows, const void *data,
+                const char *units);
 
 /// A chunked dataset of shape (n, row_dims...) with an unlimited first dimension, grown one row
 /// at a time, with a `units` attribute.

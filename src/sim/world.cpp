@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "polydem/boundaries/periodic_images.hpp"
 #include "polydem/core/timer.hpp"
 #include "polydem/laws/damping.hpp"
 #include "world_shape.hpp"
@@ -97,7 +96,7 @@ void World::set_load(Gid gid, std::function<Vec3(Real)> load) {
   const int i = store_.index_of(gid);
   POLYDEM_VERIFY(i >= 0 && i < store_.n_owned(), fmt::format("set_load: no body with gid {}", gid));
   POLYDEM_VERIFY(static_cast<bool>(load), fmt::format("set_load: empty load for body gid {}", gid));
-  loads_.push_back({i, std::move(load)});
+  loads_.push_back({gid, i, std::move(load)});
 }
 
 Vec3 World::load_on(int i) const {
@@ -145,11 +144,17 @@ void World::start() {
       pair_laws_[a * n + b] = pair_laws_[b * n + a] = law;
     }
   started_ = true;
-  wall_force_.assign(walls_.size(), {0, 0, 0});
   check_big_bodies();
+  keep_my_share();
   rebuild();
   compute_forces();
-  check_state();
+  std::exception_ptr failed;
+  try {
+    check_state();
+  } catch (...) {
+    failed = std::current_exception();
+  }
+  agree(failed);
 }
 
 void World::step() {
@@ -160,44 +165,85 @@ void World::step() {
   time_ += opt_.dt;
   ++steps_;
   times_[static_cast<int>(Phase::Integrate)] += clock.lap();
-  if (needs_rebuild())
+  if (opt_.comm.any(needs_rebuild()))
     rebuild();
   else
-    boundaries::refresh_images(store_, ghost_owner_);
+    update_ghosts();
   times_[static_cast<int>(Phase::Neighbour)] += clock.lap();
   compute_forces();
   clock.lap();
   integrate_second_half();
-  check_state();
+  std::exception_ptr failed;
+  try {
+    check_state();
+  } catch (...) {
+    failed = std::current_exception();
+  }
+  agree(failed);
   times_[static_cast<int>(Phase::Integrate)] += clock.lap();
 }
 
 void World::compute_forces() {
   Stopwatch clock;
-  narrow_phase();
+  std::exception_ptr failed;
+  try {
+    narrow_phase();
+  } catch (...) {
+    failed = std::current_exception();
+  }
   times_[static_cast<int>(Phase::NarrowPhase)] += clock.lap();
-  contact_laws();
+  if (!failed) try {
+      contact_laws();
+    } catch (...) {
+      failed = std::current_exception();
+    }
+  agree(failed);
+  exchange_returns();
   times_[static_cast<int>(Phase::Laws)] += clock.lap();
   assemble();
   times_[static_cast<int>(Phase::Assembly)] += clock.lap();
 }
 
-Real World::kinetic_translational() const {
+namespace {
+
+/// Σ values in gid order over every rank's (gid, value) entries: the same bits on any ranks.
+Real sum_by_gid(const parallel::Comm &c, const std::vector<std::pair<Gid, Real>> &mine) {
+  struct Item {
+    Gid gid;
+    Real value;
+  };
+  std::vector<Item> items;
+  items.reserve(mine.size());
+  for (const auto &[g, v] : mine) items.push_back({g, v});
+  std::vector<Item> all = c.allgather<Item>(items);
+  std::sort(all.begin(), all.end(), [](const Item &x, const Item &y) { return x.gid < y.gid; });
   Real e = 0;
-  for (int i = 0; i < store_.n_owned(); ++i)
-    if (integration::motion_of(store_.flags[i]) != integration::Motion::Fixed)
-      e += Real(0.5) * store_.mass[i] * norm2(store_.v[i]);
+  for (const Item &x : all) e += x.value;
   return e;
 }
 
+} // namespace
+
+Real World::kinetic_translational() const {
+  std::vector<std::pair<Gid, Real>> e;
+  for (int i = 0; i < store_.n_owned(); ++i)
+    if (integration::motion_of(store_.flags[i]) != integration::Motion::Fixed)
+      e.emplace_back(store_.gid[i], Real(0.5) * store_.mass[i] * norm2(store_.v[i]));
+  return sum_by_gid(opt_.comm, e);
+}
+
 Real World::kinetic_rotational() const {
-  Real e = 0;
+  std::vector<std::pair<Gid, Real>> e;
   for (int i = 0; i < store_.n_owned(); ++i) {
     const Vec3 w = rotate_inv(store_.q[i], store_.omega[i]), in = store_.inertia[i];
-    e += Real(0.5) * (in.x * w.x * w.x + in.y * w.y * w.y + in.z * w.z * w.z);
+    e.emplace_back(store_.gid[i], Real(0.5) * (in.x * w.x * w.x + in.y * w.y * w.y + in.z * w.z * w.z));
   }
-  return e;
+  return sum_by_gid(opt_.comm, e);
 }
+
+int World::contacts() const { return static_cast<int>(opt_.comm.sum(std::int64_t{contacts_})); }
+Real World::max_overlap_ratio() const { return opt_.comm.max(max_ratio_); }
+Real World::max_overlap() const { return opt_.comm.max(max_overlap_); }
 
 void World::check_state() const {
   for (int i = 0; i < store_.n_owned(); ++i) {

@@ -140,15 +140,27 @@ std::string World::overlap_diagnostic(int pair, int wall) const {
 }
 
 Real World::elastic_energy() const {
-  Real e = 0;
+  // Summed in pair-key order (walls first, by particle gid), whichever rank holds the pairs.
+  struct Item {
+    PairKey key;
+    Real e;
+  };
+  std::vector<Item> mine;
   for (size_t p = 0; p < pairs_.size(); ++p)
-    e += interactions::pair_elastic_energy(
-        {contacts_buf_.data() + contact_offsets_[p], contacts_buf_.data() + contact_offsets_[p + 1]},
-        pair_setup(pairs_[p].a, pairs_[p].b));
-  for (size_t k = 0; k < wall_candidates_.size(); ++k)
-    e += interactions::pair_elastic_energy(
-        {wall_contacts_.data() + wall_offsets_[k], wall_contacts_.data() + wall_offsets_[k + 1]},
-        wall_setup(wall_candidates_[k][0], wall_candidates_[k][1]));
+    mine.push_back({pair_keys_[p], interactions::pair_elastic_energy({contacts_buf_.data() + contact_offsets_[p],
+                                                                      contacts_buf_.data() + contact_offsets_[p + 1]},
+                                                                     pair_setup(pairs_[p].a, pairs_[p].b))});
+  for (size_t k = 0; k < wall_candidates_.size(); ++k) {
+    const auto [i, w] = wall_candidates_[k];
+    mine.push_back({{-1 - w, store_.gid[i], 0},
+                    interactions::pair_elastic_energy(
+                        {wall_contacts_.data() + wall_offsets_[k], wall_contacts_.data() + wall_offsets_[k + 1]},
+                        wall_setup(i, w))});
+  }
+  std::vector<Item> all = opt_.comm.allgather<Item>(mine);
+  std::sort(all.begin(), all.end(), [](const Item &x, const Item &y) { return x.key < y.key; });
+  Real e = 0;
+  for (const Item &x : all) e += x.e;
   return e;
 }
 
@@ -187,6 +199,13 @@ ContactCensus World::census() const {
   for (size_t k = 0; k < wall_candidates_.size(); ++k)
     count({wall_contacts_.data() + wall_offsets_[k], wall_contacts_.data() + wall_offsets_[k + 1]});
   for (int i = 0; i < store_.n_owned(); ++i) free_bodies += integration::motion_of(store_.flags[i]) == Motion::Free;
+  const parallel::Comm &m = opt_.comm;
+  c.vertex_edge = m.sum(c.vertex_edge);
+  c.edge_edge = m.sum(c.edge_edge);
+  c.vertex_face = m.sum(c.vertex_face);
+  c.face_face = m.sum(c.face_face);
+  touching = m.sum(touching);
+  free_bodies = m.sum(free_bodies);
   c.coordination = free_bodies > 0 ? Real(2 * touching) / Real(free_bodies) : Real(0);
   return c;
 }
@@ -210,6 +229,11 @@ void World::assemble() {
     Vec3 f = is_inertial(store_.flags[i]) ? store_.mass[i] * opt_.gravity : Vec3{0, 0, 0}, t{0, 0, 0};
     for (int k = order_offsets_[i]; k < order_offsets_[i + 1]; ++k) {
       const auto [p, sign] = order_[k];
+      if (sign == 0) { // computed on another rank (its B side arrives negated: the same bits)
+        f += remote_terms_[p].force;
+        t += remote_terms_[p].torque;
+        continue;
+      }
       const interactions::PairResult &r = pair_results_[p];
       if (sign > 0) {
         f += r.force_a;
@@ -233,11 +257,26 @@ void World::assemble() {
     store_.torque[i] = t;
   }
   for (Load &l : loads_) {
+    if (l.particle < 0) continue; // owned by another rank
     l.last = l.force(time_);
     store_.force[l.particle] += l.last;
   }
-  std::fill(wall_force_.begin(), wall_force_.end(), Vec3{0, 0, 0});
-  for (const int k : wall_sum_order_) wall_force_[wall_candidates_[k][1]] -= wall_results_[k].force_a;
+}
+
+Vec3 World::wall_force(int w) const {
+  // Summed by particle gid, not by storage index or rank (DESIGN.md §4).
+  struct Item {
+    Gid gid;
+    Vec3 f;
+  };
+  std::vector<Item> mine;
+  for (size_t k = 0; k < wall_candidates_.size(); ++k)
+    if (wall_candidates_[k][1] == w) mine.push_back({store_.gid[wall_candidates_[k][0]], wall_results_[k].force_a});
+  std::vector<Item> all = opt_.comm.allgather<Item>(mine);
+  std::sort(all.begin(), all.end(), [](const Item &x, const Item &y) { return x.gid < y.gid; });
+  Vec3 f{0, 0, 0};
+  for (const Item &x : all) f -= x.f;
+  return f;
 }
 
 void World::integrate_first_half() {

@@ -22,27 +22,43 @@ bool World::needs_rebuild() const {
 }
 
 void World::rebuild() {
+  const bool first = cell_owner_.empty();
   boundaries::wrap_owned(store_, opt_.box);
   Real r_max = 0;
   for (int i = 0; i < store_.n_owned(); ++i)
     if (!big_[i]) r_max = std::max(r_max, store_.scale[i] * shapes_[store_.shape[i]]->tmpl.bounding_radius);
+  r_max = opt_.comm.max(r_max);
   const Real halo = 2 * r_max + opt_.skin;
   boundaries::check_periodic_box(opt_.box, halo);
-  boundaries::add_periodic_images(store_, opt_.box, halo, ghost_owner_, big_);
-  verlet_index_.clear();
-  for (int i = 0; i < store_.size(); ++i)
-    if (i >= store_.n_owned() || !big_[i]) verlet_index_.push_back(i);
-  std::vector<Vec3> at(verlet_index_.size());
-  std::vector<Real> radius(verlet_index_.size());
-  for (size_t k = 0; k < verlet_index_.size(); ++k) {
-    const int i = verlet_index_[k];
-    at[k] = boundaries::image_position(store_, opt_.box, i);
-    radius[k] = store_.scale[i] * shapes_[store_.shape[i]]->tmpl.bounding_radius;
+  if (first) grid_ = domain::CellGrid::of(opt_.box, halo);
+  partition_cells(first);
+  migrate();
+  exchange_ghosts();
+  std::exception_ptr failed;
+  try {
+    verlet_index_.clear();
+    for (int i = 0; i < store_.size(); ++i)
+      if (!big_[i]) verlet_index_.push_back(i);
+    std::vector<Vec3> at(verlet_index_.size());
+    std::vector<Real> radius(verlet_index_.size());
+    for (size_t k = 0; k < verlet_index_.size(); ++k) {
+      const int i = verlet_index_[k];
+      at[k] = boundaries::image_position(store_, opt_.box, i);
+      radius[k] = store_.scale[i] * shapes_[store_.shape[i]]->tmpl.bounding_radius;
+    }
+    verlet_.build(at, radius, opt_.skin);
+    build_pairs();
+  } catch (...) {
+    failed = std::current_exception();
   }
-  verlet_.build(at, radius, opt_.skin);
-  build_pairs();
+  agree(failed);
   build_wall_candidates();
+  build_returns();
   build_order();
+  for (Load &l : loads_) {
+    const int i = store_.index_of(l.gid);
+    l.particle = i >= 0 && i < store_.n_owned() ? i : -1;
+  }
   x_at_build_.assign(store_.x.begin(), store_.x.begin() + store_.n_owned());
   wall_at_build_.clear();
   for (const WallInit &w : walls_) wall_at_build_.push_back(w.plane.point);
@@ -124,7 +140,7 @@ void World::check_big_bodies() const {
 void World::add_big_body_pairs(std::vector<std::pair<PairKey, Pair>> &found) const {
   const int n_owned = store_.n_owned();
   const Vec3 len = opt_.box.length();
-  for (int b = 0; b < n_owned; ++b) {
+  for (int b = 0; b < store_.size(); ++b) { // big bodies: owned here or ghosts of another rank's
     if (!big_[b]) continue;
     const geometry::ShapeTemplate &tb = shapes_[store_.shape[b]]->tmpl;
     const Real sb = store_.scale[b];
@@ -179,36 +195,33 @@ void World::build_order() {
   const int n_owned = store_.n_owned();
   struct Entry {
     int particle;
-    Gid partner;
-    int pair, sign;
+    Gid partner, code;
+    int index, sign;
   };
   std::vector<Entry> e;
-  e.reserve(2 * pairs_.size());
+  e.reserve(2 * pairs_.size() + remote_slots_.size());
   for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
-    e.push_back({pairs_[p].a, store_.gid[pairs_[p].b], p, 1});
-    e.push_back({pairs_[p].b, store_.gid[pairs_[p].a], p, -1});
+    const auto [a, b, dk] = pairs_[p];
+    if (a < n_owned) e.push_back({a, store_.gid[b], pair_keys_[p][2], p, 1});
+    if (b < n_owned) e.push_back({b, store_.gid[a], pair_keys_[p][2], p, -1});
   }
-  // Ties (one body met through several of a big body's images) go by pair index: the key order.
+  for (int k = 0; k < static_cast<int>(remote_slots_.size()); ++k)
+    e.push_back({remote_slots_[k].particle, remote_slots_[k].partner, remote_slots_[k].code, k, 0});
+  // By partner gid, then the pair's image code (one body met through several of a big body's
+  // images): the pair-key order, whichever rank computed the pair.
   std::sort(e.begin(), e.end(), [](const Entry &x, const Entry &y) {
-    return std::tie(x.particle, x.partner, x.pair) < std::tie(y.particle, y.partner, y.pair);
+    return std::tie(x.particle, x.partner, x.code) < std::tie(y.particle, y.partner, y.code);
   });
   order_offsets_.assign(n_owned + 1, 0);
   order_.clear();
   for (const Entry &x : e) {
     ++order_offsets_[x.particle + 1];
-    order_.push_back({x.pair, x.sign});
+    order_.push_back({x.index, x.sign});
   }
   for (int i = 0; i < n_owned; ++i) order_offsets_[i + 1] += order_offsets_[i];
   wall_order_offsets_.assign(n_owned + 1, 0);
   for (const auto &c : wall_candidates_) ++wall_order_offsets_[c[0] + 1];
   for (int i = 0; i < n_owned; ++i) wall_order_offsets_[i + 1] += wall_order_offsets_[i];
-  // The walls' total forces are summed by particle gid, not by storage index (DESIGN.md §4).
-  wall_sum_order_.resize(wall_candidates_.size());
-  for (int k = 0; k < static_cast<int>(wall_candidates_.size()); ++k) wall_sum_order_[k] = k;
-  std::sort(wall_sum_order_.begin(), wall_sum_order_.end(), [&](int x, int y) {
-    return std::tuple(store_.gid[wall_candidates_[x][0]], wall_candidates_[x][1]) <
-           std::tuple(store_.gid[wall_candidates_[y][0]], wall_candidates_[y][1]);
-  });
 }
 
 } // namespace polydem::sim

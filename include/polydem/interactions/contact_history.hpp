@@ -41,6 +41,28 @@ public:
   void update(int slot, const ContactKey &key, const ContactState &s);
   void end_step();
 
+  /// One stored entry, as migration moves it between ranks (between steps only).
+  struct Entry {
+    ContactKey key;
+    ContactState state;
+  };
+  /// Removes the entries whose key `leaves` and appends them to `out` (between steps).
+  template <class Pred> void extract(Pred leaves, std::vector<Entry> &out) {
+    size_t kept = 0;
+    for (size_t k = 0; k < keys_.size(); ++k) {
+      if (leaves(keys_[k])) {
+        out.push_back({keys_[k], states_[k]});
+        continue;
+      }
+      keys_[kept] = keys_[k];
+      states_[kept++] = states_[k];
+    }
+    keys_.resize(kept);
+    states_.resize(kept);
+  }
+  /// Adds entries (between steps), keeping the store sorted; throws on a key already stored.
+  void insert(const std::vector<Entry> &entries);
+
   int size() const { return static_cast<int>(keys_.size()); }
   const std::vector<ContactKey> &keys() const { return keys_; }
   const std::vector<ContactState> &states() const { return states_; }

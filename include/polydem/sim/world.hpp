@@ -11,8 +11,24 @@
 // detector's canonical order), then walls by index — so results do not depend on storage order.
 // A step that finds a NaN or an overlap δ > r (r the pair's smaller dilation radius) throws
 // Unstable naming the step, the gids and the values; the state is then that of the failed step.
+//
+// Parallel (Options::comm with several ranks; DESIGN.md §4, docs/architecture.md "Parallel"):
+// the domain's coarse cell grid (cells ≥ 2 R_max + skin) is partitioned among the ranks; a rank
+// owns the bodies whose centre was in its cells at the last neighbour-list build. Ghosts are the
+// copies (with an integer image offset) of every body in a cell adjacent to one of my cells —
+// other ranks' bodies and periodic images alike — plus every big body, sent to every rank.
+// Ownership invariant: a pair is computed once, by the rank owning its lower-gid body (a pair
+// with a big body: the rank owning the other body), in the lower-gid body's frame from unshifted
+// coordinates plus the image offset; its contribution to a body owned elsewhere is sent to that
+// body's owner, which sums it with its own pairs in the same canonical order (partner gid, then
+// image code) as a serial run. The contact history of a pair lives with the body that computes
+// it and migrates with it. Every input of a pair is then bitwise the serial run's, so the
+// trajectory is identical on any number of ranks and any partition. Errors found on one rank
+// (NaN, overlap, detector limits) are agreed on collectively: every rank throws the same message.
+// With a serial Comm none of this makes an MPI call.
 
 #include <array>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <string>
@@ -23,12 +39,14 @@
 #include "polydem/contact/wall_detector.hpp"
 #include "polydem/core/box.hpp"
 #include "polydem/core/error.hpp"
+#include "polydem/domain/partition.hpp"
 #include "polydem/geometry/shape_template.hpp"
 #include "polydem/integration/motion.hpp"
 #include "polydem/interactions/contact_history.hpp"
 #include "polydem/interactions/pair_forces.hpp"
 #include "polydem/laws/material.hpp"
 #include "polydem/neighbor/verlet_list.hpp"
+#include "polydem/parallel/comm.hpp"
 #include "polydem/particles/particle_store.hpp"
 
 namespace polydem::sim {
@@ -74,6 +92,15 @@ struct WallInit {
   int material = 0;
 };
 
+/// How the cell grid is shared among ranks (ignored with one rank).
+struct DomainOptions {
+  domain::Partitioner partitioner = domain::Partitioner::Metis;
+  /// Repartition at a neighbour-list build when the max/mean cost ratio exceeds this …
+  Real rebalance_threshold = 1.2;
+  /// … and at least this many steps have passed since the last partition (and at start()).
+  std::int64_t rebalance_every = 1000;
+};
+
 struct Options {
   Real dt = 0;
   Vec3 gravity{0, 0, 0};
@@ -84,6 +111,8 @@ struct Options {
   /// Viscous drag (1/s) on free bodies, −drag·m·v and −drag·I·ω: a deposition aid (packing) that
   /// bounds the fall speed by g/drag; 0 in every physical run.
   Real drag = 0;
+  parallel::Comm comm; ///< serial by default
+  DomainOptions domain;
 };
 
 enum class Phase { Integrate, Neighbour, NarrowPhase, Laws, Assembly, Count };
@@ -108,12 +137,29 @@ public:
   void set_load(Gid gid, std::function<Vec3(Real)> load);
   void set_options(const Options &o);
   /// Mixes the pair laws, checks the set-up, builds the neighbour list and computes the first forces.
+  /// With several ranks every rank adds the same bodies, walls and loads; start() then keeps on
+  /// each rank the bodies in its cells (collective).
   void start();
 
   void step();
 
-  // Observation.
+  // Observation. Members marked (collective) are called by every rank and return the global value.
+  /// This rank's bodies [0, n_owned) and ghosts.
   const particles::ParticleStore &store() const { return store_; }
+  const parallel::Comm &comm() const { return opt_.comm; }
+  /// Every body, sorted by gid, on every rank (collective).
+  std::vector<particles::Particle> gather() const;
+  /// Body `gid`'s state and the prescribed load on it at the last evaluation, on every rank
+  /// (collective; throws when no rank has it).
+  struct BodyState {
+    particles::Particle body;
+    Vec3 load{0, 0, 0};
+  };
+  BodyState body(Gid gid) const;
+  std::int64_t bodies() const; ///< (collective)
+  /// Partitions made so far and the max/mean cost ratio of the current one (1 with one rank).
+  int partitions() const { return partitions_; }
+  Real imbalance() const { return imbalance_; }
   const geometry::ShapeTemplate &shape(int id) const;
   const contact::CoreView &core_view(int id) const; ///< the narrow phase's view of template `id`
   int num_shapes() const { return static_cast<int>(shapes_.size()); }
@@ -123,21 +169,22 @@ public:
   const Options &options() const { return opt_; }
   Real time() const { return time_; }
   std::int64_t steps() const { return steps_; }
+  // Sums over bodies or pairs are taken in gid / pair-key order, whatever the ranks (collective).
   Real kinetic_translational() const;
   Real kinetic_rotational() const;
-  int contacts() const { return contacts_; }            ///< force-bearing contacts of the last force evaluation
-  Real max_overlap_ratio() const { return max_ratio_; } ///< max δ/r of the last force evaluation
-  Real max_overlap() const { return max_overlap_; }     ///< max δ (m) of the last force evaluation
-  /// Elastic energy stored in the contacts of the last force evaluation (J; pair_elastic_energy).
+  int contacts() const;           ///< force-bearing contacts of the last force evaluation (collective)
+  Real max_overlap_ratio() const; ///< max δ/r of the last force evaluation (collective)
+  Real max_overlap() const;       ///< max δ (m) of the last force evaluation (collective)
+  /// Elastic energy stored in the contacts of the last force evaluation (J; pair_elastic_energy; collective).
   Real elastic_energy() const;
   std::int64_t neighbour_builds() const { return verlet_.builds(); }
   const interactions::ContactHistory &history() const { return history_; }
   const std::array<double, static_cast<int>(Phase::Count)> &times() const { return times_; }
-  /// The force on wall w in the last evaluation (N, on the wall).
-  Vec3 wall_force(int w) const { return wall_force_[w]; }
+  /// The force on wall w in the last evaluation (N, on the wall; collective).
+  Vec3 wall_force(int w) const;
   /// The prescribed load on owned particle i at the last evaluation (N; 0 without one).
   Vec3 load_on(int i) const;
-  ContactCensus census() const;
+  ContactCensus census() const; ///< (collective)
 
 private:
   struct Shape;
@@ -149,9 +196,14 @@ private:
   /// several of its images.
   using PairKey = std::array<Gid, 3>;
   struct Load {
-    int particle;
+    Gid gid;
+    int particle; ///< owned index, -1 when owned by another rank (resolved at each rebuild)
     std::function<Vec3(Real)> force;
     Vec3 last{0, 0, 0};
+  };
+  /// A contribution to a body owned by another rank, sent there each step.
+  struct Term {
+    Vec3 force, torque;
   };
   void integrate_first_half();
   void integrate_second_half();
@@ -167,6 +219,18 @@ private:
   void assemble();
   void compute_forces();
   void check_state() const;
+  // Parallel pieces (world_domain.cpp): all collective.
+  void keep_my_share();
+  void partition_cells(bool first);
+  void migrate();
+  void exchange_ghosts();
+  void update_ghosts();
+  void build_returns();
+  void exchange_returns();
+  /// Throws on every rank what one rank caught (the lowest such rank's message); no-op otherwise.
+  void agree(std::exception_ptr local) const;
+  Gid computing_body(Gid a, Gid b) const; ///< whose owner computes pair (a, b) (a < b; a < 0: a wall)
+  bool is_big_gid(Gid g) const;
   contact::Pose pose(int i) const;
   interactions::PairSetup pair_setup(int a, int b) const;
   interactions::PairSetup wall_setup(int i, int w) const;
@@ -177,14 +241,30 @@ private:
   std::vector<std::array<Real, 2>> pair_overrides_; ///< per material pair (row-major), < 0 unset
   std::vector<laws::PairLaw> pair_laws_;
   std::vector<WallInit> walls_;
-  std::vector<Vec3> axes_; ///< per owned particle (Motion::Axis)
-  std::vector<char> big_;  ///< per owned particle (BodyInit::big)
+  std::vector<Vec3> axes_;    ///< per owned particle (Motion::Axis)
+  std::vector<char> big_;     ///< per store entry, owned and ghosts (BodyInit::big)
+  std::vector<Gid> big_gids_; ///< sorted, the same on every rank
   std::vector<Load> loads_;
   Options opt_;
   particles::ParticleStore store_;
   neighbor::VerletList verlet_;
   std::vector<Vec3> x_at_build_, wall_at_build_;
-  std::vector<int> ghost_owner_;   ///< owned index imaged by each ghost
+  std::vector<int> ghost_owner_; ///< per ghost: the owned index it images, or its own index (another rank's body)
+  std::vector<int> ghost_rank_;  ///< per ghost: the rank owning its body
+  domain::CellGrid grid_;
+  std::vector<int> cell_owner_;
+  std::int64_t partitioned_at_ = 0;
+  int partitions_ = 0;
+  Real imbalance_ = 1;
+  std::vector<std::vector<int>> halo_send_; ///< per rank: the owned indices whose copies it holds, in order
+  std::vector<int> halo_recv_;              ///< per rank: the ghosts it sent, in order from ghost 0
+  std::vector<std::vector<std::array<int, 2>>> return_send_; ///< per rank: (pair, +1 as A / −1 as B)
+  std::vector<Term> remote_terms_; ///< received this step, in the order of the last build_returns()
+  struct RemoteSlot {
+    int particle;
+    Gid partner, code;
+  };
+  std::vector<RemoteSlot> remote_slots_;
   std::vector<int> verlet_index_;  ///< store index of each Verlet-list entry (big bodies left out)
   std::vector<PairKey> pair_keys_; ///< of pairs_, sorted
   contact::DetectorOptions detector_;
@@ -199,12 +279,11 @@ private:
   std::vector<int> wall_offsets_;
   std::vector<contact::FeatureContact> wall_contacts_;
   std::vector<interactions::PairResult> wall_results_;
-  /// Per owned particle, its pairs in partner-gid order: (pair index, +1 as A / −1 as B).
+  /// Per owned particle, its pairs in partner-gid order: (pair index, +1 as A / −1 as B), or
+  /// (remote_terms_ index, 0) for a pair computed on another rank.
   std::vector<int> order_offsets_;
   std::vector<std::array<int, 2>> order_;
   std::vector<int> wall_order_offsets_; ///< per owned particle, its range of wall_candidates_
-  std::vector<int> wall_sum_order_;     ///< wall_candidates_ by (particle gid, wall): wall_force_'s order
-  std::vector<Vec3> wall_force_;
   interactions::ContactHistory history_;
 
   Real time_ = 0;

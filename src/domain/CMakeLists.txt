@@ -1,0 +1,1 @@
+polydem_module(domain DEPS polydem::core PRIVATE_DEPS METIS::METIS)

@@ -1,0 +1,1 @@
+polydem_unit_tests(parallel polydem::parallel)
