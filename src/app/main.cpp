@@ -8,6 +8,7 @@
 
 #include "bench_command.hpp"
 #include "polydem/core/error.hpp"
+#include "polydem/parallel/comm.hpp"
 #include "run_command.hpp"
 #include "shape_command.hpp"
 #include "voronoi_command.hpp"
@@ -22,7 +23,20 @@ std::string failure_message(const CLI::App *, const CLI::Error &e) {
 
 } // namespace
 
+/// An error: one message from rank 0 when every rank throws it alike (or there is one rank);
+/// otherwise this rank names itself and ends the job, so no rank waits on it for ever.
+int report(const char *what, bool collective) {
+  const polydem::parallel::Comm world = polydem::parallel::Comm::world();
+  if (world.serial() || collective) {
+    if (world.root()) std::cerr << error_prefix << what << '\n';
+    return 1;
+  }
+  std::cerr << error_prefix << "rank " << world.rank() << " of " << world.size() << ": " << what << '\n';
+  world.abort(1);
+}
+
 int main(int argc, char **argv) {
+  polydem::parallel::Environment mpi(argc, argv);
   CLI::App app{"polydem: DEM for sphero-polyhedra (convex core dilated by a sphere)", "polydem"};
   app.set_version_flag("--version", std::string("polydem ") + POLYDEM_VERSION + " (" + POLYDEM_GIT_HASH + ")");
   app.require_subcommand(1);
@@ -37,12 +51,12 @@ int main(int argc, char **argv) {
     return e.get_exit_code(); // a subcommand's own status, already reported (polydem run: 2 = unstable)
   } catch (const CLI::ParseError &e) {
     return app.exit(e) == 0 ? 0 : 1;
+  } catch (const polydem::CollectiveError &e) {
+    return report(e.what(), true);
   } catch (const polydem::Error &e) {
-    std::cerr << error_prefix << e.what() << '\n';
-    return 1;
+    return report(e.what(), false);
   } catch (const std::exception &e) {
-    std::cerr << error_prefix << "internal error: " << e.what() << '\n';
-    return 1;
+    return report((std::string("internal error: ") + e.what()).c_str(), false);
   }
   return 0;
 }

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "polydem/core/error.hpp"
+#include "polydem/parallel/comm.hpp"
 #include "polydem/sim/ballast.hpp"
 #include "polydem/sim/run.hpp"
 
@@ -15,17 +16,7 @@ namespace polydem::app {
 
 namespace {
 
-/// The number of processes of an mpirun/srun launch (1 when not launched in parallel).
-int launched_ranks() {
-  for (const char *var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "SLURM_NTASKS"})
-    if (const char *v = std::getenv(var)) {
-      const int n = std::atoi(v);
-      if (n > 1) return n;
-    }
-  return 1;
-}
-
-/// `polydem run` and `polydem pack` share their options and the serial-launch check.
+/// `polydem run` and `polydem pack` share their options; both run on the ranks of MPI_COMM_WORLD.
 CLI::App *add_deck_command(CLI::App &app, const char *name, const char *help,
                            int (*driver)(const sim::RunOptions &, std::ostream &),
                            const std::shared_ptr<sim::RunOptions> &opt) {
@@ -33,13 +24,9 @@ CLI::App *add_deck_command(CLI::App &app, const char *name, const char *help,
   cmd->add_option("deck", opt->deck, "the deck file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--set", opt->overrides, "override a deck value: dotted.key=value (TOML syntax), repeatable");
   cmd->add_option("-o,--output", opt->out_dir, "output directory (default out/<deck name>)");
-  cmd->callback([opt, driver, name] {
-    // Until domain decomposition exists, N copies would run the same serial job into one directory.
-    if (const int ranks = launched_ranks(); ranks > 1)
-      throw Error(fmt::format("polydem {} is serial in this version but was launched on {} processes; run it "
-                              "without mpirun (or with -n 1) — domain decomposition over MPI ranks comes next",
-                              name, ranks));
+  cmd->callback([opt, driver] {
     opt->version = std::string("polydem ") + POLYDEM_VERSION + " (" + POLYDEM_GIT_HASH + ")";
+    opt->comm = parallel::Comm::world();
     const int rc = driver(*opt, std::cout);
     if (rc != 0) throw CLI::RuntimeError(rc);
   });

@@ -45,6 +45,13 @@ CellGrid CellGrid::of(const Box &box, Real min_width) {
   return g;
 }
 
+CellGrid CellGrid::of(const Box &box, Real halo, int reach) {
+  POLYDEM_VERIFY(reach >= 1 && reach <= 4, "CellGrid: stencil reach " + std::to_string(reach) + " must be in [1, 4]");
+  CellGrid g = of(box, halo / reach);
+  g.reach = reach;
+  return g;
+}
+
 std::array<int, 3> CellGrid::coords(int index) const {
   POLYDEM_ASSERT(index >= 0 && index < count());
   return {index % n[0], (index / n[0]) % n[1], index / (n[0] * n[1])};

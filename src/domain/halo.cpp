@@ -20,13 +20,16 @@ void halo_targets(const CellGrid &grid, std::span<const int> owner, int cell, in
                                                        std::to_string(grid.count()) + ")");
   out.clear();
   const std::array<int, 3> c = grid.coords(cell);
-  // Per axis the (wrapped cell coordinate, image) of offsets −1, 0, +1; m[a] of them are valid.
-  int w[3][3];
-  std::int8_t k[3][3];
+  // Per axis the (wrapped cell coordinate, image) of offsets −reach … +reach; m[a] of them are valid.
+  constexpr int kMax = 9;
+  POLYDEM_VERIFY(grid.reach >= 1 && 2 * grid.reach + 1 <= kMax,
+                 "halo_targets: stencil reach " + std::to_string(grid.reach) + " must be in [1, 4]");
+  int w[3][kMax];
+  std::int8_t k[3][kMax];
   int m[3];
   for (int a = 0; a < 3; ++a) {
     m[a] = 0;
-    for (int o = -1; o <= 1; ++o) {
+    for (int o = -grid.reach; o <= grid.reach; ++o) {
       const int u = c[a] + o;
       const int q = floor_div(u, grid.n[a]);
       if (q != 0 && !grid.periodic[a]) continue; // off an open axis: no neighbour there

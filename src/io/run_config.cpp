@@ -49,9 +49,9 @@ namespace {
 
 using detail::NameList;
 
-const std::vector<std::string> kTopLevel = {"materials", "pairs",   "shapes",  "particles", "generate",
-                                            "walls",     "domain",  "physics", "time",      "contact",
-                                            "output",    "ballast", "packing", "sleeper",   "load"};
+const std::vector<std::string> kTopLevel = {"materials", "pairs",   "shapes", "particles", "generate", "walls",
+                                            "domain",    "physics", "time",   "contact",   "output",   "ballast",
+                                            "packing",   "sleeper", "load",   "parallel"};
 
 laws::Material read_material(DeckTable t, const std::string &name) {
   laws::Material m;
@@ -170,6 +170,18 @@ ContactSpec read_contact(DeckTable &root) {
   return c;
 }
 
+ParallelSpec read_parallel(DeckTable &root) {
+  ParallelSpec p;
+  if (!root.has("parallel")) return p;
+  DeckTable t = root.table("parallel");
+  p.partitioner = t.string_or("partitioner", p.partitioner, {"metis", "bisection"});
+  p.rebalance_threshold =
+      t.real_or("rebalance_threshold", p.rebalance_threshold, Range{1, 1e9, false, false, "max/mean cost ratio"});
+  p.rebalance_every = t.integer_or("rebalance_every", p.rebalance_every, 1, INT64_MAX);
+  t.finish();
+  return p;
+}
+
 std::vector<Gid> read_probes(DeckTable &t, std::int64_t total) {
   const std::vector<std::int64_t> gids = t.integers_or_empty("probes", 0, INT64_MAX);
   std::vector<Gid> probes;
@@ -241,6 +253,7 @@ RunConfig read_run_config(const std::string &file, const std::vector<std::string
   c.gravity = read_gravity(root);
   c.time = read_time(root, c.ballast.has_value());
   c.contact = read_contact(root);
+  c.parallel = read_parallel(root);
   c.output = read_output(root, total);
   root.finish();
   return c;

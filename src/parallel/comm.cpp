@@ -8,6 +8,7 @@
 #include <mpi.h>
 
 #include <climits>
+#include <cstdlib>
 #include <string>
 
 #include "polydem/core/error.hpp"
@@ -84,6 +85,11 @@ Comm Comm::world() {
 
 void Comm::barrier() const {
   if (handle_) POLYDEM_MPI(MPI_Barrier(handle_->comm));
+}
+
+void Comm::abort(int code) const {
+  if (handle_) MPI_Abort(handle_->comm, code);
+  std::exit(code);
 }
 
 namespace {

@@ -50,7 +50,7 @@ std::unique_ptr<World> bed_world(const io::RunConfig &cfg, const std::vector<geo
   return w;
 }
 
-TimeStepReport finish_bed(World &w, const io::RunConfig &cfg, const BedPhysics &physics) {
+TimeStepReport finish_bed(World &w, const io::RunConfig &cfg, const BedPhysics &physics, const parallel::Comm &comm) {
   TimeStepReport ts = critical_time_step(w);
   const Real fraction = physics.dt_fraction > 0 ? physics.dt_fraction : cfg.time.dt_fraction;
   ts.dt = physics.dt_fraction > 0 || cfg.time.dt <= 0 ? fraction * ts.critical : cfg.time.dt;
@@ -63,6 +63,8 @@ TimeStepReport finish_bed(World &w, const io::RunConfig &cfg, const BedPhysics &
   o.parallel_tol = cfg.contact.parallel_tol;
   o.reference_detector = cfg.contact.reference_detector;
   o.drag = physics.drag;
+  o.comm = comm;
+  o.domain = domain_options(cfg.parallel);
   w.set_options(o);
   w.start();
   return ts;

@@ -30,7 +30,8 @@ std::unique_ptr<World> bed_world(const io::RunConfig &cfg, const std::vector<geo
                                  const std::vector<io::PackedStone> &stones, const BedPhysics &physics);
 
 /// The time step, skin and options of a bed World; starts it.
-TimeStepReport finish_bed(World &w, const io::RunConfig &cfg, const BedPhysics &physics);
+TimeStepReport finish_bed(World &w, const io::RunConfig &cfg, const BedPhysics &physics,
+                          const parallel::Comm &comm = {});
 
 /// Highest point of owned particle i (m): its core's highest vertex + its dilation radius.
 Real top_of(const World &w, int i);

@@ -108,25 +108,37 @@ Gid add_sleeper(World &w, const io::RunConfig &cfg, const io::LoadSpec &load) {
   return g;
 }
 
+/// Packing runs on one rank in this version (throws a CollectiveError on several).
+void check_serial_packing(const RunOptions &opt, const io::RunConfig &cfg) {
+  if (opt.comm.serial()) return;
+  throw CollectiveError(fmt::format("{}: packing a bed runs on one rank in this version, but this is a run on {} "
+                                    "ranks; pack without mpirun (`polydem pack {} -o DIR`), then load the packing "
+                                    "on any number of ranks (`mpirun -n {} polydem run {} --packing DIR/packing.h5`)",
+                                    cfg.file, opt.comm.size(), opt.deck, opt.comm.size(), opt.deck));
+}
+
 } // namespace
 
 int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &console) {
-  POLYDEM_VERIFY(cfg.sleeper && cfg.load,
-                 fmt::format("{}: `polydem run` loads a bed: it needs [sleeper] and [load] (`polydem pack` packs "
-                             "a deck without them)",
-                             cfg.ballast->where));
+  if (!(cfg.sleeper && cfg.load))
+    throw CollectiveError(fmt::format("{}: `polydem run` loads a bed: it needs [sleeper] and [load] (`polydem pack` "
+                                      "packs a deck without them)",
+                                      cfg.ballast->where));
   const io::LoadSpec &load = *cfg.load;
   // Every input is checked before anything is written: the packing to read, or the plan of one.
   io::Packing packing;
   std::optional<detail::PackPlan> plan;
   if (!opt.packing.empty()) {
-    packing = io::read_packing(opt.packing);
-    check_packing(cfg, packing, opt.packing);
+    collectively([&] {
+      packing = io::read_packing(opt.packing);
+      check_packing(cfg, packing, opt.packing);
+    });
   } else {
+    check_serial_packing(opt, cfg);
     plan = detail::plan_packing(cfg);
   }
   const std::filesystem::path dir = detail::make_output_dir(opt);
-  RunLog log(console, (dir / "log.txt").string());
+  RunLog log(console, (dir / "log.txt").string(), opt.comm.root());
   std::string packing_path = opt.packing;
   if (plan) {
     log.line(fmt::format("{} — no --packing given: packing {} first", opt.version, cfg.file));
@@ -147,8 +159,13 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
   Setup setup;
   setup.world = detail::bed_world(cfg, templates, packing.stones, {});
   World &w = *setup.world;
-  const Gid sleeper = add_sleeper(w, cfg, load);
-  setup.time_step = detail::finish_bed(w, cfg, {});
+  const Gid sleeper = collectively([&] { return add_sleeper(w, cfg, load); });
+  for (const Gid g : cfg.output.probes)
+    if (w.store().index_of(g) < 0) // every rank holds every body until start()
+      throw CollectiveError(fmt::format("{}: output.probes: gid {} is not in the bed: the packing {} holds {} stones "
+                                        "(gids 0 to {}) and the sleeper is gid {}",
+                                        cfg.file, g, packing_path, packing.stones.size(), sleeper - 1, sleeper));
+  setup.time_step = collectively([&] { return detail::finish_bed(w, cfg, {}, opt.comm); });
   const Real t0 = load.ramp + load.settle;
   const Real end = t0 + (load.cycles > 0 ? Real(load.cycles) / load.frequency : load.duration);
   setup.steps = static_cast<std::int64_t>(std::ceil(end / setup.time_step.dt - 1e-9));
@@ -163,44 +180,45 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
                        "t = {:g} s",
                        load.min / 1e3, load.ramp, load.settle, load.min / 1e3, load.max / 1e3, load.frequency, end));
 
-  for (const Gid g : cfg.output.probes)
-    POLYDEM_VERIFY(w.store().index_of(g) >= 0,
-                   fmt::format("{}: output.probes: gid {} is not in the bed: the packing {} holds {} stones (gids 0 to "
-                               "{}) and the sleeper is gid {}",
-                               cfg.file, g, packing_path, packing.stones.size(), sleeper - 1, sleeper));
-  const int si = w.store().index_of(sleeper);
-  const Real mass = w.store().mass[si];
-  io::SeriesWriter series((dir / "series.h5").string(), cfg.output.probes, cfg.resolved,
-                          io::SleeperInfo{load.frequency, load.min, load.max, t0, mass});
-  io::CyclesCsv csv((dir / "cycles.csv").string());
+  const Real mass = w.body(sleeper).body.mass;
+  // Rank 0 writes the files; every rank runs the analysis (its inputs are the same everywhere).
+  std::optional<io::SeriesWriter> series;
+  std::optional<io::CyclesCsv> csv;
+  if (opt.comm.root()) {
+    series.emplace((dir / "series.h5").string(), cfg.output.probes, cfg.resolved,
+                   io::SleeperInfo{load.frequency, load.min, load.max, t0, mass});
+    csv.emplace((dir / "cycles.csv").string());
+  }
   analysis::CycleAnalyzer cycles(t0, load.frequency, load.min, load.max);
   bool have_ref = false;
   Real z_ref = 0;
   const auto row = [&] {
     io::SeriesRecord r = detail::record_of(w, cfg.output.probes);
-    const particles::ParticleStore &s = w.store();
-    const Real applied = -w.load_on(si).z;
-    const Real bed = s.force[si].z - mass * cfg.gravity.z + applied;
-    const Real settlement = have_ref ? 1e3 * (z_ref - s.x[si].z) : std::numeric_limits<Real>::quiet_NaN();
-    r.sleeper = io::SleeperState{applied, s.x[si].z, s.v[si].z, bed, settlement};
+    const World::BodyState s = w.body(sleeper);
+    const Real applied = -s.load.z;
+    const Real bed = s.body.force.z - mass * cfg.gravity.z + applied;
+    const Real settlement = have_ref ? 1e3 * (z_ref - s.body.x.z) : std::numeric_limits<Real>::quiet_NaN();
+    r.sleeper = io::SleeperState{applied, s.body.x.z, s.body.v.z, bed, settlement};
     return r;
   };
   const auto analyse = [&] {
-    const Real t = w.time(), z = w.store().x[si].z;
+    const Real t = w.time();
     if (t < t0) return;
+    const World::BodyState s = w.body(sleeper); // collective, every step of the loading
+    const Real z = s.body.x.z;
     if (!have_ref) have_ref = true, z_ref = z;
-    if (const auto c = cycles.add(t, -w.load_on(si).z, z_ref - z)) {
+    if (const auto c = cycles.add(t, -s.load.z, z_ref - z)) {
       const io::CycleRow r{c->cycle + 1,       c->t_start,    c->t_end,       c->stiffness / 1e6,
                            1e3 * c->permanent, 1e3 * c->peak, 1e3 * c->trough};
-      series.append_cycle(r);
-      csv.append(r);
+      if (series) series->append_cycle(r);
+      if (csv) csv->append(r);
       log.line(fmt::format("cycle {:4d}  M_e = {:8.3f} kN/mm  u = {:8.4f} mm  (peak {:.4f}, trough {:.4f} mm)", r.cycle,
                            r.stiffness, r.permanent, r.peak, r.trough));
     }
   };
   const detail::StepLoop loop{cfg,
                               log,
-                              series,
+                              series ? &*series : nullptr,
                               row,
                               analyse,
                               true,
@@ -210,8 +228,10 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
 }
 
 int pack_deck(const RunOptions &opt, std::ostream &console) {
-  const io::RunConfig cfg = io::read_run_config(opt.deck, opt.overrides);
-  POLYDEM_VERIFY(cfg.ballast, fmt::format("{}: `polydem pack` needs a [ballast] deck (docs/ballast.md)", opt.deck));
+  const io::RunConfig cfg = collectively([&] { return io::read_run_config(opt.deck, opt.overrides); });
+  if (!cfg.ballast)
+    throw CollectiveError(fmt::format("{}: `polydem pack` needs a [ballast] deck (docs/ballast.md)", opt.deck));
+  check_serial_packing(opt, cfg);
   detail::PackPlan plan = detail::plan_packing(cfg); // every input checked before anything is written
   const std::filesystem::path dir = detail::make_output_dir(opt);
   RunLog log(console, (dir / "log.txt").string());

@@ -1,6 +1,7 @@
 #include "polydem/sim/run.hpp"
 
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -15,20 +16,22 @@ namespace polydem::sim {
 
 int run_deck(const RunOptions &opt, std::ostream &console) {
   // Everything that can be wrong with the input is found before anything is written.
-  const io::RunConfig cfg = io::read_run_config(opt.deck, opt.overrides);
+  const io::RunConfig cfg = collectively([&] { return io::read_run_config(opt.deck, opt.overrides); });
   if (cfg.ballast) return run_ballast(opt, cfg, console);
-  POLYDEM_VERIFY(opt.packing.empty(), fmt::format("--packing {}: {} is not a ballast deck (it has no [ballast] table)",
-                                                  opt.packing, opt.deck));
-  Setup setup = build_setup(cfg);
+  if (!opt.packing.empty())
+    throw CollectiveError(
+        fmt::format("--packing {}: {} is not a ballast deck (it has no [ballast] table)", opt.packing, opt.deck));
+  Setup setup = collectively([&] { return build_setup(cfg, opt.comm); });
   World &w = *setup.world;
   const std::filesystem::path dir = detail::make_output_dir(opt);
 
-  RunLog log(console, (dir / "log.txt").string());
+  RunLog log(console, (dir / "log.txt").string(), opt.comm.root());
   print_banner(log, opt, cfg, setup, dir.string());
-  io::SeriesWriter series((dir / "series.h5").string(), cfg.output.probes, cfg.resolved);
+  std::optional<io::SeriesWriter> series;
+  if (opt.comm.root()) series.emplace((dir / "series.h5").string(), cfg.output.probes, cfg.resolved);
   const detail::StepLoop loop{cfg,
                               log,
-                              series,
+                              series ? &*series : nullptr,
                               [&] { return detail::record_of(w, cfg.output.probes); },
                               {},
                               false,

@@ -8,11 +8,14 @@
 
 namespace polydem::sim {
 
-RunLog::RunLog(std::ostream &console, const std::string &path) : console_(console), file_(path) {
+RunLog::RunLog(std::ostream &console, const std::string &path, bool active) : console_(console), active_(active) {
+  if (!active_) return;
+  file_.open(path);
   POLYDEM_VERIFY(file_.good(), fmt::format("cannot write the log file {}", path));
 }
 
 void RunLog::line(const std::string &s) {
+  if (!active_) return;
   console_ << s << '\n';
   console_.flush();
   file_ << s << '\n';
@@ -20,6 +23,7 @@ void RunLog::line(const std::string &s) {
 }
 
 void RunLog::console_only(const std::string &s) {
+  if (!active_) return;
   console_ << s << '\n';
   console_.flush();
 }

@@ -10,13 +10,15 @@ namespace polydem::sim {
 
 class RunLog {
 public:
-  RunLog(std::ostream &console, const std::string &path);
+  /// An inactive log (the ranks other than 0 of a parallel run) writes nothing.
+  RunLog(std::ostream &console, const std::string &path, bool active = true);
   void line(const std::string &s);
   void console_only(const std::string &s);
 
 private:
   std::ostream &console_;
   std::ofstream file_;
+  bool active_;
 };
 
 /// "1:02:03" / "2:03" for a duration in seconds.

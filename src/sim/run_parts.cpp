@@ -12,6 +12,7 @@ std::filesystem::path make_output_dir(const RunOptions &opt) {
   const std::filesystem::path dir = !opt.out_dir.empty()
                                         ? std::filesystem::path(opt.out_dir)
                                         : std::filesystem::path("out") / std::filesystem::path(opt.deck).stem();
+  if (!opt.comm.root()) return dir; // rank 0 writes every file
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   POLYDEM_VERIFY(!ec, fmt::format("cannot create the output directory {}: {}", dir.string(), ec.message()));
@@ -28,10 +29,9 @@ io::SeriesRecord record_of(const World &w, const std::vector<Gid> &probes) {
   r.max_overlap = w.max_overlap();
   const ContactCensus c = w.census();
   r.census = {c.vertex_edge, c.edge_edge, c.vertex_face, c.face_face, c.coordination};
-  const particles::ParticleStore &s = w.store();
   for (const Gid g : probes) {
-    const int i = s.index_of(g);
-    r.probes.push_back({g, s.x[i], s.q[i], s.v[i], s.omega[i], s.force[i], s.torque[i]});
+    const particles::Particle p = w.body(g).body;
+    r.probes.push_back({g, p.x, p.q, p.v, p.omega, p.force, p.torque});
   }
   return r;
 }
@@ -52,8 +52,13 @@ int run_steps(World &w, std::int64_t steps, const std::filesystem::path &dir, co
   double output_seconds = 0, next_thermo = cfg.output.thermo_seconds;
   const auto write_series = [&] {
     Stopwatch t;
-    loop.series.append(loop.series_row());
+    const io::SeriesRecord row = loop.series_row(); // collective
+    if (loop.series) loop.series->append(row);
     output_seconds += t.lap();
+  };
+  // Whether a thermo line is due: rank 0's clock decides, every 64 steps (a collective).
+  const auto thermo_due = [&](std::int64_t s) {
+    return s % 64 == 0 && w.comm().any(w.comm().root() && wall.elapsed() >= next_thermo);
   };
   if (cadence.due(w) || loop.first_row_always) write_series();
   print_thermo_header(log);
@@ -69,16 +74,16 @@ int run_steps(World &w, std::int64_t steps, const std::filesystem::path &dir, co
     }
     if (loop.after_step) loop.after_step();
     if (cadence.due(w) || s + 1 == steps) write_series();
-    if (wall.elapsed() >= next_thermo) {
+    if (thermo_due(s)) {
       print_thermo(log, w, steps, wall.elapsed());
       next_thermo = wall.elapsed() + cfg.output.thermo_seconds;
     }
   }
   print_thermo(log, w, steps, wall.elapsed());
-  loop.series.close();
+  if (loop.series) loop.series->close();
   {
     Stopwatch t;
-    io::write_final((dir / "final.h5").string(), w.store(), w.time(), w.steps(), cfg.resolved);
+    io::write_final(w.comm(), (dir / "final.h5").string(), w.store(), w.time(), w.steps(), cfg.resolved);
     output_seconds += t.lap();
   }
   print_phase_table(log, w, output_seconds, wall.elapsed());

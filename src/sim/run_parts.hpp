@@ -18,7 +18,8 @@ namespace polydem::sim::detail {
 /// opt.out_dir, or out/<deck name without extension>; created (throws naming it if it cannot be).
 std::filesystem::path make_output_dir(const RunOptions &opt);
 
-/// One series row: step, time, contacts and their census, energies, max overlap, the probes.
+/// One series row: step, time, contacts and their census, energies, max overlap, the probes
+/// (collective: every rank calls it and gets the row).
 io::SeriesRecord record_of(const World &w, const std::vector<Gid> &probes);
 
 /// Decides when the series is written: every n steps, or each time t passes a multiple of T.
@@ -37,10 +38,12 @@ private:
 /// the cadence and after the last step) and the thermo lines. On Unstable it logs the diagnostic
 /// and `kept` (what the run leaves behind), prints the phase table and returns 2; otherwise it
 /// closes the series, writes DIR/final.h5, prints the phase table and `results`, and returns 0.
+/// Every rank runs it; `series` is null on all but rank 0 (series_row and after_step are called
+/// on every rank: they may be collective).
 struct StepLoop {
   const io::RunConfig &cfg;
   RunLog &log;
-  io::SeriesWriter &series;
+  io::SeriesWriter *series;
   std::function<io::SeriesRecord()> series_row;
   std::function<void()> after_step;
   bool first_row_always = false;

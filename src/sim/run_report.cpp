@@ -1,5 +1,6 @@
 #include "run_report.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -15,11 +16,11 @@ std::string axes(const std::array<bool, 3> &p) {
   return s.empty() ? "none" : s;
 }
 
-int free_bodies(const World &w) {
-  int n = 0;
+std::int64_t free_bodies(const World &w) {
+  std::int64_t n = 0;
   for (int i = 0; i < w.store().n_owned(); ++i)
     n += integration::motion_of(w.store().flags[i]) == integration::Motion::Free;
-  return n;
+  return w.comm().sum(n);
 }
 
 } // namespace
@@ -29,8 +30,11 @@ void print_banner(RunLog &log, const RunOptions &opt, const io::RunConfig &cfg, 
   const World &w = *setup.world;
   const TimeStepReport &ts = setup.time_step;
   log.line(fmt::format("{} — run {}", opt.version, cfg.file));
-  log.line(fmt::format("particles  {} ({} free), {} shape templates, {} materials, {} walls", w.store().n_owned(),
+  log.line(fmt::format("particles  {} ({} free), {} shape templates, {} materials, {} walls", w.bodies(),
                        free_bodies(w), w.num_shapes(), setup.material_names.size(), w.walls().size()));
+  if (!w.comm().serial())
+    log.line(fmt::format("ranks      {} ({} partition of {} cells, max/mean cost {:.3f})", w.comm().size(),
+                         domain::to_string(w.options().domain.partitioner), w.cells(), w.imbalance()));
   const Box &b = w.options().box;
   log.line(fmt::format("domain     [{:g}, {:g}] x [{:g}, {:g}] x [{:g}, {:g}] m, periodic: {}", b.lo.x, b.hi.x, b.lo.y,
                        b.hi.y, b.lo.z, b.hi.z, axes(b.periodic)));
@@ -67,12 +71,21 @@ void print_thermo(RunLog &log, const World &w, std::int64_t total_steps, double 
 }
 
 void print_phase_table(RunLog &log, const World &w, double output_seconds, double wall_seconds) {
-  log.line("phase times (1 rank: min = avg = max)");
+  const parallel::Comm &c = w.comm();
+  const int ranks = c.size();
+  log.line(ranks == 1 ? "phase times (1 rank: min = avg = max)"
+                      : fmt::format("phase times over {} ranks (s: min / avg / max; % and us/step of the max)", ranks));
   log.line(fmt::format("  {:<14} {:>10} {:>7} {:>12}", "phase", "s", "%", "us/step"));
   const double steps = std::max<double>(1, static_cast<double>(w.steps()));
-  const auto row = [&](const std::string &name, double s) {
-    log.line(fmt::format("  {:<14} {:>10.3f} {:>6.1f}% {:>12.2f}", name, s,
-                         wall_seconds > 0 ? 100 * s / wall_seconds : 0, 1e6 * s / steps));
+  const auto row = [&](const std::string &name, double mine) {
+    const std::vector<double> all = c.allgather<double>(std::span<const double>(&mine, 1));
+    const double lo = *std::min_element(all.begin(), all.end()), hi = *std::max_element(all.begin(), all.end());
+    double sum = 0;
+    for (const double x : all) sum += x;
+    const std::string s =
+        ranks == 1 ? fmt::format("{:>10.3f}", hi) : fmt::format("{:.3f} / {:.3f} / {:.3f}", lo, sum / ranks, hi);
+    log.line(fmt::format("  {:<14} {:>10} {:>6.1f}% {:>12.2f}", name, s, wall_seconds > 0 ? 100 * hi / wall_seconds : 0,
+                         1e6 * hi / steps));
   };
   double accounted = output_seconds;
   for (int p = 0; p < static_cast<int>(Phase::Count); ++p) {
@@ -82,7 +95,7 @@ void print_phase_table(RunLog &log, const World &w, double output_seconds, doubl
   row("output", output_seconds);
   row("other", std::max(0.0, wall_seconds - accounted));
   row("total", wall_seconds);
-  const double particle_steps = steps * w.store().n_owned();
+  const double particle_steps = steps * static_cast<double>(w.bodies());
   log.line(fmt::format("  {:.4g} particle-steps/s, {} neighbour-list builds",
                        wall_seconds > 0 ? particle_steps / wall_seconds : 0, w.neighbour_builds()));
 }

@@ -58,7 +58,11 @@ int material_index(const io::RunConfig &cfg, const std::string &name) {
 
 } // namespace detail
 
-Setup build_setup(const io::RunConfig &cfg) {
+DomainOptions domain_options(const io::ParallelSpec &p) {
+  return {domain::partitioner_from_string(p.partitioner), p.rebalance_threshold, p.rebalance_every};
+}
+
+Setup build_setup(const io::RunConfig &cfg, const parallel::Comm &comm) {
   Setup out;
   out.world = std::make_unique<World>();
   World &w = *out.world;
@@ -88,6 +92,8 @@ Setup build_setup(const io::RunConfig &cfg) {
   o.skin = detail::skin_of(cfg.contact, w, ts.dt, cfg.file);
   o.parallel_tol = cfg.contact.parallel_tol;
   o.reference_detector = cfg.contact.reference_detector;
+  o.comm = comm;
+  o.domain = domain_options(cfg.parallel);
   w.set_options(o);
   detail::check_placement(w, where, o.box);
   w.start();

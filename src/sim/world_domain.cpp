@@ -278,7 +278,7 @@ void World::agree(std::exception_ptr local) const {
   c.broadcast(message, who);
   const std::string text = fmt::format("rank {}: {}", who, message.substr(1));
   if (message[0] == 'U') throw Unstable(text);
-  throw Error(text);
+  throw CollectiveError(text);
 }
 
 std::vector<particles::Particle> World::gather() const {

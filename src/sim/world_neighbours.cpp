@@ -30,7 +30,8 @@ void World::rebuild() {
   r_max = opt_.comm.max(r_max);
   const Real halo = 2 * r_max + opt_.skin;
   boundaries::check_periodic_box(opt_.box, halo);
-  if (first) grid_ = domain::CellGrid::of(opt_.box, halo);
+  // Cells of half the halo (stencil reach 2): finer pieces for the partitioner to balance.
+  if (first) grid_ = domain::CellGrid::of(opt_.box, halo, 2);
   partition_cells(first);
   migrate();
   exchange_ghosts();

@@ -101,6 +101,14 @@ struct ContactSpec {
   bool reference_detector = false;
 };
 
+/// [parallel]: how the domain is shared among MPI ranks (ignored on one rank; results never
+/// depend on it, only speed does).
+struct ParallelSpec {
+  std::string partitioner = "metis";   ///< "metis" | "bisection"
+  Real rebalance_threshold = 1.2;      ///< repartition when max/mean cost exceeds this …
+  std::int64_t rebalance_every = 1000; ///< … at a neighbour-list build at least this many steps after the last
+};
+
 struct OutputSpec {
   std::int64_t every_steps = 0; ///< series cadence in steps (1 = every step); 0 when every_time is given
   Real every_time = 0;          ///< series cadence in simulated seconds
@@ -171,6 +179,7 @@ struct RunConfig {
   Vec3 gravity{0, 0, 0};
   TimeSpec time;
   ContactSpec contact;
+  ParallelSpec parallel;
   OutputSpec output;
   // A ballast deck (docs/ballast.md): stones from [ballast], packed by [packing], loaded by
   // [sleeper] and [load]. It has no [[particles]] or [[generate]]; its [time] has no end/steps

@@ -43,6 +43,9 @@ public:
   const void *native() const;
 
   void barrier() const;
+  /// Ends every process of the communicator (MPI_Abort) — for an error only this rank saw, which
+  /// the others would otherwise wait on for ever. Serial: std::exit(code).
+  [[noreturn]] void abort(int code) const;
   // Exact reductions, result on every rank.
   double max(double x) const;
   double min(double x) const;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "polydem/parallel/comm.hpp"
+
 namespace polydem::sim {
 
 struct RunOptions {
@@ -16,6 +18,7 @@ struct RunOptions {
   std::string out_dir; ///< empty: out/<deck name without extension>
   std::string version; ///< "polydem X.Y.Z (git hash)" for the banner
   std::string packing; ///< a ballast deck's packing.h5 (empty: pack first)
+  parallel::Comm comm; ///< the ranks the run is shared among (serial by default); rank 0 writes the files
 };
 
 /// 0 when the run completed; 2 when it became unstable (the diagnostic is printed and logged,

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "polydem/io/run_config.hpp"
+#include "polydem/parallel/comm.hpp"
 #include "polydem/sim/world.hpp"
 
 namespace polydem::sim {
@@ -33,8 +34,12 @@ struct Setup {
   std::vector<std::string> material_names;
 };
 
-/// Builds and starts the World (start() computes the first forces).
-Setup build_setup(const io::RunConfig &cfg);
+/// Builds and starts the World (start() computes the first forces) on the ranks of `comm`
+/// (every rank builds the same set-up; start() keeps each rank's share).
+Setup build_setup(const io::RunConfig &cfg, const parallel::Comm &comm = {});
+
+/// The deck's [parallel] table as the World's domain options (throws naming a bad partitioner).
+DomainOptions domain_options(const io::ParallelSpec &p);
 
 /// The critical step of the free bodies of an unstarted or started World (see above).
 TimeStepReport critical_time_step(const World &w);

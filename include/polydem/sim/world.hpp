@@ -159,6 +159,7 @@ public:
   std::int64_t bodies() const; ///< (collective)
   /// Partitions made so far and the max/mean cost ratio of the current one (1 with one rank).
   int partitions() const { return partitions_; }
+  int cells() const { return grid_.count(); } ///< of the decomposition's grid
   Real imbalance() const { return imbalance_; }
   const geometry::ShapeTemplate &shape(int id) const;
   const contact::CoreView &core_view(int id) const; ///< the narrow phase's view of template `id`

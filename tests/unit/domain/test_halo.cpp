@@ -11,20 +11,21 @@ namespace polydem::domain {
 namespace {
 
 /// The definition, by brute force: (owner[c'], k) for every cell c' and image k (periodic axes
-/// only) such that cell `cell` shifted by k·n lies in the 3×3×3 stencil of c'; less (me, 0).
+/// only) such that cell `cell` shifted by k·n lies in the (2·reach + 1)³ stencil of c'; less (me, 0).
 std::set<Target> brute_force(const CellGrid &g, const std::vector<int> &owner, int cell, int me) {
   std::set<Target> out;
   const auto c = g.coords(cell);
   for (int j = 0; j < g.count(); ++j) {
     const auto d = g.coords(j);
-    for (int kx = -1; kx <= 1; ++kx)
-      for (int ky = -1; ky <= 1; ++ky)
-        for (int kz = -1; kz <= 1; ++kz) {
+    const int r = g.reach;
+    for (int kx = -r; kx <= r; ++kx)
+      for (int ky = -r; ky <= r; ++ky)
+        for (int kz = -r; kz <= r; ++kz) {
           const std::array<int, 3> k{kx, ky, kz};
           bool near = true;
           for (int a = 0; a < 3; ++a) {
             if (k[a] != 0 && !g.periodic[a]) near = false;
-            if (std::abs(c[a] + k[a] * g.n[a] - d[a]) > 1) near = false;
+            if (std::abs(c[a] + k[a] * g.n[a] - d[a]) > r) near = false;
           }
           const Target t{owner[j], Image{std::int8_t(kx), std::int8_t(ky), std::int8_t(kz)}};
           if (near && !(t.rank == me && t.k == Image{0, 0, 0})) out.insert(t);
@@ -34,10 +35,11 @@ std::set<Target> brute_force(const CellGrid &g, const std::vector<int> &owner, i
 }
 
 CellGrid random_grid(std::mt19937 &rng) {
-  std::uniform_int_distribution<int> n(1, 5), coin(0, 1);
+  std::uniform_int_distribution<int> n(1, 5), coin(0, 1), reach(1, 3);
   const Box box{
       {-1, 0, 2}, {Real(n(rng)) - 1, Real(n(rng)), Real(n(rng)) + 2}, {coin(rng) == 1, coin(rng) == 1, coin(rng) == 1}};
-  return CellGrid::of(box, 1.0);
+  const int r = reach(rng);
+  return CellGrid::of(box, Real(r), r); // unit cells, stencil reach r
 }
 
 std::vector<int> random_owners(std::mt19937 &rng, int cells) {
