@@ -3,6 +3,7 @@
 
 #include <exception>
 #include <iostream>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -50,7 +51,10 @@ int main(int argc, char **argv) {
   } catch (const CLI::RuntimeError &e) {
     return e.get_exit_code(); // a subcommand's own status, already reported (polydem run: 2 = unstable)
   } catch (const CLI::ParseError &e) {
-    return app.exit(e) == 0 ? 0 : 1;
+    // Every rank parses the same command line: rank 0 alone prints the message or the help.
+    std::ostringstream quiet;
+    const bool root = polydem::parallel::Comm::world().root();
+    return app.exit(e, root ? std::cout : quiet, root ? std::cerr : quiet) == 0 ? 0 : 1;
   } catch (const polydem::CollectiveError &e) {
     return report(e.what(), true);
   } catch (const polydem::Error &e) {

@@ -32,34 +32,4 @@ void wrap_owned(particles::ParticleStore &store, const Box &box) {
   }
 }
 
-void add_periodic_images(particles::ParticleStore &store, const Box &box, Real halo, std::vector<int> &owner,
-                         std::span<const char> skip) {
-  store.clear_ghosts();
-  owner.clear();
-  for (int a = 0; a < 3; ++a) {
-    if (!box.periodic[a]) continue;
-    const int n = store.size(); // the owned particles and the images made on earlier axes
-    for (int i = 0; i < n; ++i) {
-      if (i < static_cast<int>(skip.size()) && skip[i]) continue;
-      const Real c = image_position(store, box, i)[a];
-      const int dir = c < box.lo[a] + halo ? 1 : (c >= box.hi[a] - halo ? -1 : 0);
-      if (dir == 0) continue;
-      particles::Particle p = store.get(i);
-      p.image[a] = static_cast<std::int8_t>(p.image[a] + dir);
-      store.add_ghost(p);
-      owner.push_back(i < store.n_owned() ? i : owner[i - store.n_owned()]);
-    }
-  }
-}
-
-void refresh_images(particles::ParticleStore &s, std::span<const int> owner) {
-  for (int g = 0; g < static_cast<int>(owner.size()); ++g) {
-    const int i = s.n_owned() + g, o = owner[g];
-    s.x[i] = s.x[o];
-    s.q[i] = s.q[o];
-    s.v[i] = s.v[o];
-    s.omega[i] = s.omega[o];
-  }
-}
-
 } // namespace polydem::boundaries

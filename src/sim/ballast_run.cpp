@@ -137,9 +137,27 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
     check_serial_packing(opt, cfg);
     plan = detail::plan_packing(cfg);
   }
+  std::string packing_path = opt.packing;
+  // The bed and the sleeper, started on every rank (collective); from a given packing this comes
+  // before anything is written, so a bad set-up (too many ranks, say) leaves no files.
+  Setup setup;
+  std::vector<geometry::ShapeTemplate> templates;
+  Gid sleeper = -1;
+  const auto start_bed = [&] {
+    templates = detail::unpack_templates(packing);
+    setup.world = detail::bed_world(cfg, templates, packing.stones, {});
+    World &bed = *setup.world;
+    sleeper = collectively([&] { return add_sleeper(bed, cfg, load); });
+    for (const Gid g : cfg.output.probes)
+      if (bed.store().index_of(g) < 0) // every rank holds every body until start()
+        throw CollectiveError(fmt::format("{}: output.probes: gid {} is not in the bed: the packing {} holds {} "
+                                          "stones (gids 0 to {}) and the sleeper is gid {}",
+                                          cfg.file, g, packing_path, packing.stones.size(), sleeper - 1, sleeper));
+    setup.time_step = collectively([&] { return detail::finish_bed(bed, cfg, {}, opt.comm); });
+  };
+  if (!plan) start_bed();
   const std::filesystem::path dir = detail::make_output_dir(opt);
   RunLog log(console, (dir / "log.txt").string(), opt.comm.root());
-  std::string packing_path = opt.packing;
   if (plan) {
     log.line(fmt::format("{} — no --packing given: packing {} first", opt.version, cfg.file));
     io::Packing packed;
@@ -153,19 +171,9 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
     packing_path = (dir / "packing.h5").string();
     io::write_packing(packing_path, packed);
     packing = io::read_packing(packing_path); // the loading run always starts from the file's bits
+    start_bed();
   }
-  const std::vector<geometry::ShapeTemplate> templates = detail::unpack_templates(packing);
-
-  Setup setup;
-  setup.world = detail::bed_world(cfg, templates, packing.stones, {});
   World &w = *setup.world;
-  const Gid sleeper = collectively([&] { return add_sleeper(w, cfg, load); });
-  for (const Gid g : cfg.output.probes)
-    if (w.store().index_of(g) < 0) // every rank holds every body until start()
-      throw CollectiveError(fmt::format("{}: output.probes: gid {} is not in the bed: the packing {} holds {} stones "
-                                        "(gids 0 to {}) and the sleeper is gid {}",
-                                        cfg.file, g, packing_path, packing.stones.size(), sleeper - 1, sleeper));
-  setup.time_step = collectively([&] { return detail::finish_bed(w, cfg, {}, opt.comm); });
   const Real t0 = load.ramp + load.settle;
   const Real end = t0 + (load.cycles > 0 ? Real(load.cycles) / load.frequency : load.duration);
   setup.steps = static_cast<std::int64_t>(std::ceil(end / setup.time_step.dt - 1e-9));

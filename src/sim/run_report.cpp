@@ -98,6 +98,11 @@ void print_phase_table(RunLog &log, const World &w, double output_seconds, doubl
   const double particle_steps = steps * static_cast<double>(w.bodies());
   log.line(fmt::format("  {:.4g} particle-steps/s, {} neighbour-list builds",
                        wall_seconds > 0 ? particle_steps / wall_seconds : 0, w.neighbour_builds()));
+  const World::HaloStats h = w.halo_stats(); // collective
+  if (ranks > 1)
+    log.line(fmt::format("  domain: {} partitions made, max/mean cost {:.3f}; per step {} ghosts from other ranks, "
+                         "{} messages, {:.1f} kB",
+                         w.partitions(), w.imbalance(), h.ghosts, h.messages, h.bytes / 1e3));
 }
 
 } // namespace polydem::sim

@@ -301,6 +301,20 @@ World::BodyState World::body(Gid gid) const {
   return s.at(0);
 }
 
+World::HaloStats World::halo_stats() const {
+  const parallel::Comm &c = opt_.comm;
+  HaloStats h;
+  for (int r = 0; r < c.size(); ++r) {
+    if (r == c.rank()) continue;
+    h.ghosts += halo_recv_[r];
+    const auto halo = static_cast<std::int64_t>(halo_send_[r].size()),
+               back = static_cast<std::int64_t>(return_send_[r].size());
+    h.messages += (halo > 0) + (back > 0);
+    h.bytes += halo * static_cast<std::int64_t>(sizeof(GhostState)) + back * static_cast<std::int64_t>(sizeof(Term));
+  }
+  return {c.sum(h.ghosts), c.sum(h.messages), c.sum(h.bytes)};
+}
+
 std::int64_t World::bodies() const { return opt_.comm.sum(std::int64_t{store_.n_owned()}); }
 
 } // namespace polydem::sim

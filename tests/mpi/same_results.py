@@ -3,7 +3,9 @@
 of final.h5 and series.h5 (and packing.h5 when present), and cycles.csv byte for byte. Used by the
 mpi tests to compare runs on different numbers of ranks (DESIGN.md §4).
 
-    same_results.py DIR_A DIR_B
+    same_results.py [--except-deck] DIR_A DIR_B
+
+--except-deck: the resolved deck attributes may differ (runs with other [parallel] settings).
 """
 import sys
 from pathlib import Path
@@ -22,11 +24,16 @@ def items(f):
     return out
 
 
+EXCEPT_DECK = False
+
+
 def same_attrs(a, b, where, errors):
     if set(a.attrs) != set(b.attrs):
         errors.append(f"{where}: attributes {sorted(a.attrs)} vs {sorted(b.attrs)}")
         return
     for k in a.attrs:
+        if EXCEPT_DECK and k == "deck":
+            continue
         x, y = a.attrs[k], b.attrs[k]
         if isinstance(x, np.ndarray) or isinstance(y, np.ndarray):
             x, y = np.asarray(x), np.asarray(y)
@@ -57,7 +64,14 @@ def compare_h5(pa, pb, errors):
 
 
 def main():
-    a, b = Path(sys.argv[1]), Path(sys.argv[2])
+    global EXCEPT_DECK
+    args = sys.argv[1:]
+    if args and args[0] == "--except-deck":
+        EXCEPT_DECK = True
+        args = args[1:]
+    if len(args) != 2:
+        sys.exit(__doc__)
+    a, b = Path(args[0]), Path(args[1])
     errors = []
     names = ["final.h5", "series.h5", "packing.h5", "cycles.csv"]
     compared = 0

@@ -6,11 +6,8 @@
 // the same bits as the same pair seen directly — the rule that later makes ghosts from other MPI
 // ranks and periodic images one mechanism.
 //
-// Ownership invariant: after add_periodic_images every particle within `halo` of a periodic
-// face has an image beyond the opposite face (edges and corners get the combined images, made
-// axis by axis from the images already made), so each pair of particles closer than `halo`
-// across a boundary appears as (owned, ghost) at least once. Images are valid while no particle
-// has moved more than (halo − reach)/2 since; refresh_images() copies the owners' state each step.
+// Images are made as ghosts by the domain halo (domain/halo.hpp) and refreshed each step by the
+// World.
 
 #include <span>
 #include <vector>
@@ -31,14 +28,5 @@ void wrap_owned(particles::ParticleStore &store, const Box &box);
 inline Vec3 image_position(const particles::ParticleStore &s, const Box &box, int i) {
   return s.x[i] + box.shift(s.image[i]);
 }
-
-/// Clears the ghosts and appends the periodic images of the owned particles; owner[g] is the
-/// owned index imaged by ghost n_owned + g. Owned particles with skip[i] != 0 get no images
-/// (skip empty: none skipped).
-void add_periodic_images(particles::ParticleStore &store, const Box &box, Real halo, std::vector<int> &owner,
-                         std::span<const char> skip = {});
-
-/// Copies position, orientation and velocities of each ghost's owner (the halo update).
-void refresh_images(particles::ParticleStore &store, std::span<const int> owner);
 
 } // namespace polydem::boundaries

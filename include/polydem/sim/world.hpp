@@ -13,10 +13,11 @@
 // Unstable naming the step, the gids and the values; the state is then that of the failed step.
 //
 // Parallel (Options::comm with several ranks; DESIGN.md §4, docs/architecture.md "Parallel"):
-// the domain's coarse cell grid (cells ≥ 2 R_max + skin) is partitioned among the ranks; a rank
-// owns the bodies whose centre was in its cells at the last neighbour-list build. Ghosts are the
-// copies (with an integer image offset) of every body in a cell adjacent to one of my cells —
-// other ranks' bodies and periodic images alike — plus every big body, sent to every rank.
+// the domain's coarse cell grid (cells ≥ halo / 2, halo = 2 R_max + skin, so bodies that can
+// pair are at most 2 cells apart) is partitioned among the ranks; a rank owns the bodies whose
+// centre was in its cells at the last neighbour-list build. Ghosts are the copies (with an
+// integer image offset) of every body in a cell within 2 cells of one of my cells — other ranks'
+// bodies and periodic images alike — plus every big body, sent to every rank.
 // Ownership invariant: a pair is computed once, by the rank owning its lower-gid body (a pair
 // with a big body: the rank owning the other body), in the lower-gid body's frame from unshifted
 // coordinates plus the image offset; its contribution to a body owned elsewhere is sent to that
@@ -160,6 +161,13 @@ public:
   /// Partitions made so far and the max/mean cost ratio of the current one (1 with one rank).
   int partitions() const { return partitions_; }
   int cells() const { return grid_.count(); } ///< of the decomposition's grid
+  /// Communication per step since the last rebuild, summed over the ranks (collective): ghosts
+  /// received from other ranks, point-to-point messages and their payload (the halo update and
+  /// the returned contributions; counts travel by one MPI_Alltoall each, not counted here).
+  struct HaloStats {
+    std::int64_t ghosts = 0, messages = 0, bytes = 0;
+  };
+  HaloStats halo_stats() const;
   Real imbalance() const { return imbalance_; }
   const geometry::ShapeTemplate &shape(int id) const;
   const contact::CoreView &core_view(int id) const; ///< the narrow phase's view of template `id`

@@ -1,0 +1,46 @@
+#!/bin/bash
+# The ballast box's loading (run/ballast_box/ballast_box.toml, docs/ballast.md) on 2 nodes x 32
+# MPI tasks. Submit from the repository root, after building polydem (bash tools/setup.sh):
+#
+#   sbatch run/slurm/ballast_box.slurm                      # 3 Hz into out/ballast_box/3hz
+#   FREQ=6 sbatch run/slurm/ballast_box.slurm               # 6 Hz into out/ballast_box/6hz
+#   sbatch --nodes=1 --ntasks-per-node=16 run/slurm/ballast_box.slurm   # any other size
+#
+# The results (final.h5, series.h5, cycles.csv) are the same bit for bit whatever the number of
+# tasks; only the wall time changes. Packing is serial in this version: the job packs on one task
+# when out/ballast_box/packing.h5 is missing (about half an hour; cheaper as its own one-task job,
+# run/slurm/README.md). Everything here is explained in run/slurm/README.md.
+#
+#SBATCH --job-name=ballast_box
+#SBATCH --nodes=2
+#SBATCH --ntasks-per-node=32
+#SBATCH --cpus-per-task=1
+#SBATCH --time=08:00:00
+#SBATCH --output=%x-%j.out
+## Your site's partition and account, if it needs them:
+##SBATCH --partition=compute
+##SBATCH --account=myproject
+
+set -euo pipefail
+
+# The toolchain polydem was built with: the same MPI, parallel HDF5 and METIS at run time.
+# module purge
+# module load gcc/12 openmpi/4.1 hdf5/1.12-mpi metis/5.1
+
+cd "${SLURM_SUBMIT_DIR:-.}"
+polydem=${POLYDEM:-build/src/app/polydem}   # or an installed polydem
+deck=${DECK:-run/ballast_box/ballast_box.toml}
+out=${OUT:-out/ballast_box}
+freq=${FREQ:-3}                               # Hz: the deck's load.frequency is 3
+set_freq=()
+[[ $freq == 3 ]] || set_freq=(--set "load.frequency=$freq")
+
+echo "ballast box: $deck at $freq Hz on ${SLURM_NTASKS:-?} tasks, ${SLURM_JOB_NUM_NODES:-?} nodes, into $out/${freq}hz"
+
+# 1. Pack once, on one task (skipped when the packing exists).
+if [[ ! -f $out/packing.h5 ]]; then
+  srun --nodes=1 --ntasks=1 "$polydem" pack "$deck" -o "$out"
+fi
+
+# 2. Load on every task of the job. Exit status 2: the run went unstable (log.txt says where).
+srun "$polydem" run "$deck" --packing "$out/packing.h5" ${set_freq[@]+"${set_freq[@]}"} -o "$out/${freq}hz"
