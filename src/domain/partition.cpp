@@ -41,7 +41,12 @@ struct Block {
 struct Cut {
   int axis = -1, plane = 0, left = 0;
   double score = std::numeric_limits<double>::infinity();
+  std::int64_t surface = 0; ///< cost of the two cell planes beside the cut: the bodies its halo copies
 };
+
+/// Cuts whose balance score is within this fraction of the best are compared by their surface:
+/// a cut through a sparse region (beside the bed, not across it) halos far fewer bodies.
+constexpr double kBalanceSlack = 0.02;
 
 /// Cost and number of cells with cost > 0 in each cell plane of the block, per axis.
 struct PlaneSums {
@@ -80,10 +85,10 @@ Cut best_cut(const PlaneSums &s, const Block &b, bool halves) {
   std::array<int, 3> axes{0, 1, 2};
   std::stable_sort(axes.begin(), axes.end(), [&](int i, int j) { return b.hi[i] - b.lo[i] > b.hi[j] - b.lo[j]; });
   const int p = b.parts;
-  Cut best;
+  std::vector<Cut> cuts;
   auto consider = [&](int axis, int plane, int pl, std::int64_t cl, std::int64_t cr) {
-    const double sc = cut_score(cl, cr, pl, p - pl);
-    if (sc < best.score) best = {axis, plane, pl, sc};
+    const int i = plane - b.lo[axis];
+    cuts.push_back({axis, plane, pl, cut_score(cl, cr, pl, p - pl), s.cost[axis][i - 1] + s.cost[axis][i]});
   };
   for (const int a : axes) {
     const int extent = b.hi[a] - b.lo[a];
@@ -110,6 +115,14 @@ Cut best_cut(const PlaneSums &s, const Block &b, bool halves) {
       }
     }
   }
+  // The best balance; then, among the cuts within kBalanceSlack of it, the smallest surface (the
+  // first in the order above on ties, so the choice is deterministic).
+  Cut best;
+  for (const Cut &c : cuts)
+    if (c.score < best.score) best = c;
+  const double bound = best.score * (1 + kBalanceSlack);
+  for (const Cut &c : cuts)
+    if (c.score <= bound && (c.surface < best.surface || (c.surface == best.surface && c.score < best.score))) best = c;
   return best;
 }
 
@@ -203,6 +216,15 @@ std::vector<int> metis(const CellGrid &grid, std::span<const std::int64_t> cost,
   const std::int64_t div = total + nc <= limit ? 1 : (total + (limit - nc) - 1) / (limit - nc);
   std::vector<idx_t> vwgt(nc);
   for (int i = 0; i < nc; ++i) vwgt[i] = static_cast<idx_t>(cost[i] / div + 1);
+  // Edge weights 1 + the two cells' costs: the edge cut METIS minimises is then the cost beside
+  // the cuts — the bodies the halos copy — so it cuts beside the bed rather than across it.
+  std::vector<idx_t> adjwgt(adjncy.size());
+  // Each cell's cost enters at most 12 edge weights (6 neighbours, both directions).
+  const std::int64_t esum = 12 * (total / div) + static_cast<std::int64_t>(adjncy.size());
+  const std::int64_t ediv = esum <= limit ? 1 : (esum + limit - 1) / limit;
+  for (int i = 0; i < nc; ++i)
+    for (idx_t k = xadj[i]; k < xadj[i + 1]; ++k)
+      adjwgt[k] = static_cast<idx_t>((cost[i] / div + cost[adjncy[k]] / div) / ediv + 1);
 
   idx_t options[METIS_NOPTIONS];
   METIS_SetDefaultOptions(options);
@@ -211,8 +233,8 @@ std::vector<int> metis(const CellGrid &grid, std::span<const std::int64_t> cost,
   options[METIS_OPTION_NUMBERING] = 0;
   idx_t nvtxs = nc, ncon = 1, nparts = parts, objval = 0;
   std::vector<idx_t> part(nc, 0);
-  const int rc = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr, &nparts,
-                                     nullptr, nullptr, options, &objval, part.data());
+  const int rc = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, adjwgt.data(),
+                                     &nparts, nullptr, nullptr, options, &objval, part.data());
   POLYDEM_VERIFY(rc == METIS_OK, std::string("partition: METIS_PartGraphKway returned ") + metis_status_name(rc) +
                                      " (" + std::to_string(rc) + ") for " + std::to_string(nc) + " cells and " +
                                      std::to_string(parts) + " parts; expected METIS_OK");
