@@ -199,7 +199,7 @@ void World::update_ghosts() {
     out[r].reserve(halo_send_[r].size());
     for (const int i : halo_send_[r]) out[r].push_back({store_.x[i], store_.q[i], store_.v[i], store_.omega[i]});
   }
-  const std::vector<std::vector<GhostState>> in = c.exchange(out);
+  const std::vector<std::vector<GhostState>> in = c.exchange(out, halo_recv_); // the plan: no collective
   int g = store_.n_owned();
   for (int r = 0; r < c.size(); ++r) {
     POLYDEM_VERIFY(static_cast<int>(in[r].size()) == halo_recv_[r],
@@ -233,7 +233,10 @@ void World::build_returns() {
     }
   }
   remote_slots_.clear();
-  for (const auto &from : c.exchange(keys))
+  return_recv_.assign(c.size(), 0);
+  const std::vector<std::vector<ReturnKey>> arrived = c.exchange(keys);
+  for (int r = 0; r < c.size(); ++r) return_recv_[r] = static_cast<int>(arrived[r].size());
+  for (const auto &from : arrived)
     for (const ReturnKey &k : from) {
       const int i = store_.index_of(k.target);
       POLYDEM_VERIFY(i >= 0,
@@ -253,7 +256,7 @@ void World::exchange_returns() {
       out[r].push_back(sign > 0 ? Term{res.force_a, res.torque_a} : Term{-res.force_a, res.torque_b});
     }
   size_t k = 0;
-  for (const auto &from : c.exchange(out))
+  for (const auto &from : c.exchange(out, return_recv_)) // the plan: no collective
     for (const Term &t : from) remote_terms_[k++] = t;
   POLYDEM_VERIFY(k == remote_slots_.size(),
                  fmt::format("contributions: {} arrived, {} expected", k, remote_slots_.size()));

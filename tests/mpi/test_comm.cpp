@@ -152,6 +152,24 @@ TEST(CommMPITest, ExchangeRandomSparsePatterns) {
   }
 }
 
+TEST(CommMPITest, PlannedExchangeNeedsNoCountsAndDeliversTheSame) {
+  const Comm c = Comm::world();
+  const int p = c.size(), me = c.rank();
+  std::mt19937_64 rng(7);
+  for (int t = 0; t < 20; ++t) {
+    std::vector<std::vector<int>> counts(p, std::vector<int>(p));
+    for (auto &row : counts)
+      for (int &n : row) n = rng() % 3 == 0 ? 0 : static_cast<int>(1 + rng() % 30);
+    std::vector<std::vector<std::int64_t>> out(p);
+    for (int to = 0; to < p; ++to)
+      for (int k = 0; k < counts[me][to]; ++k) out[to].push_back(tag_value(t, me, to, k));
+    std::vector<int> plan(p);
+    for (int from = 0; from < p; ++from) plan[from] = counts[from][me];
+    const std::vector<std::vector<std::int64_t>> planned = c.exchange(out, plan), counted = c.exchange(out);
+    EXPECT_EQ(planned, counted) << "trial " << t;
+  }
+}
+
 TEST(CommMPITest, ExchangeAllEmpty) {
   const Comm c = Comm::world();
   const auto in = c.exchange(std::vector<std::vector<double>>(c.size()));

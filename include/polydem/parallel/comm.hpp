@@ -74,14 +74,16 @@ public:
   /// nothing but their count); returns in[r], what rank r sent here, for every r. Only counts go
   /// through a collective (MPI_Alltoall of one integer per rank); the data goes point to point.
   template <class T> std::vector<std::vector<T>> exchange(const std::vector<std::vector<T>> &out) const {
-    static_assert(std::is_trivially_copyable_v<T>);
-    std::vector<std::span<const std::byte>> o;
-    o.reserve(out.size());
-    for (const auto &v : out) o.push_back(std::as_bytes(std::span<const T>(v)));
-    std::vector<std::vector<std::byte>> in = exchange_bytes(o);
-    std::vector<std::vector<T>> r(in.size());
-    for (std::size_t k = 0; k < in.size(); ++k) r[k] = from_bytes<T>(in[k]);
-    return r;
+    return exchange_with(out, [&](const auto &o) { return exchange_bytes(o); });
+  }
+  /// exchange() following a plan: in_counts[r] items arrive from rank r (known from an earlier
+  /// exchange, e.g. the halo built at the last rebuild). No collective at all: point to point only.
+  template <class T>
+  std::vector<std::vector<T>> exchange(const std::vector<std::vector<T>> &out, std::span<const int> in_counts) const {
+    std::vector<std::int64_t> bytes(in_counts.size());
+    for (std::size_t r = 0; r < in_counts.size(); ++r)
+      bytes[r] = std::int64_t{in_counts[r]} * static_cast<std::int64_t>(sizeof(T));
+    return exchange_with(out, [&](const auto &o) { return exchange_bytes(o, bytes); });
   }
 
 private:
@@ -93,9 +95,24 @@ private:
     if (!b.empty()) std::memcpy(v.data(), b.data(), b.size());
     return v;
   }
+  template <class T, class F>
+  static std::vector<std::vector<T>> exchange_with(const std::vector<std::vector<T>> &out, F &&send) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    std::vector<std::span<const std::byte>> o;
+    o.reserve(out.size());
+    for (const auto &v : out) o.push_back(std::as_bytes(std::span<const T>(v)));
+    std::vector<std::vector<std::byte>> in = send(o);
+    std::vector<std::vector<T>> r(in.size());
+    for (std::size_t k = 0; k < in.size(); ++k) r[k] = from_bytes<T>(in[k]);
+    return r;
+  }
   void broadcast_bytes(std::vector<std::byte> &b, int root) const;
   std::vector<std::byte> allgather_bytes(std::span<const std::byte> mine) const;
   std::vector<std::vector<std::byte>> exchange_bytes(const std::vector<std::span<const std::byte>> &out) const;
+  std::vector<std::vector<std::byte>> exchange_bytes(const std::vector<std::span<const std::byte>> &out,
+                                                     std::span<const std::int64_t> in_bytes) const;
+  void exchange_known(const std::vector<std::span<const std::byte>> &out, std::span<const std::int64_t> recv_counts,
+                      std::vector<std::vector<std::byte>> &in) const;
 
   struct Handle;
   std::shared_ptr<const Handle> handle_; ///< null when serial

@@ -268,6 +268,7 @@ private:
   std::vector<std::vector<int>> halo_send_; ///< per rank: the owned indices whose copies it holds, in order
   std::vector<int> halo_recv_;              ///< per rank: the ghosts it sent, in order from ghost 0
   std::vector<std::vector<std::array<int, 2>>> return_send_; ///< per rank: (pair, +1 as A / −1 as B)
+  std::vector<int> return_recv_;                             ///< per rank: the contributions it sends each step
   std::vector<Term> remote_terms_; ///< received this step, in the order of the last build_returns()
   struct RemoteSlot {
     int particle;
