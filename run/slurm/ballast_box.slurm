@@ -7,9 +7,9 @@
 #   sbatch --nodes=1 --ntasks-per-node=16 run/slurm/ballast_box.slurm   # any other size
 #
 # The results (final.h5, series.h5, cycles.csv) are the same bit for bit whatever the number of
-# tasks; only the wall time changes. Packing is serial in this version: the job packs on one task
-# when out/ballast_box/packing.h5 is missing (about half an hour; cheaper as its own one-task job,
-# run/slurm/README.md). Everything here is explained in run/slurm/README.md.
+# tasks; only the wall time changes. The job packs first (on all its tasks, the same packing as
+# on one) when out/ballast_box/packing.h5 is missing. Everything here is explained in
+# run/slurm/README.md.
 #
 #SBATCH --job-name=ballast_box
 #SBATCH --nodes=2
@@ -37,9 +37,9 @@ set_freq=()
 
 echo "ballast box: $deck at $freq Hz on ${SLURM_NTASKS:-?} tasks, ${SLURM_JOB_NUM_NODES:-?} nodes, into $out/${freq}hz"
 
-# 1. Pack once, on one task (skipped when the packing exists).
+# 1. Pack once, on every task (skipped when the packing exists; the same packing on any count).
 if [[ ! -f $out/packing.h5 ]]; then
-  srun --nodes=1 --ntasks=1 "$polydem" pack "$deck" -o "$out"
+  srun "$polydem" pack "$deck" -o "$out"
 fi
 
 # 2. Load on every task of the job. Exit status 2: the run went unstable (log.txt says where).

@@ -70,12 +70,11 @@ TimeStepReport finish_bed(World &w, const io::RunConfig &cfg, const BedPhysics &
   return ts;
 }
 
-Real top_of(const World &w, int i) {
-  const particles::ParticleStore &s = w.store();
-  const geometry::ShapeTemplate &t = w.shape(s.shape[i]);
+Real top_of(const World &w, const particles::Particle &p) {
+  const geometry::ShapeTemplate &t = w.shape(p.shape);
   Real top = -1e300;
-  for (const Vec3 &v : t.core.vertices) top = std::max(top, rotate(s.q[i], v).z);
-  return s.x[i].z + s.scale[i] * (top + t.radius);
+  for (const Vec3 &v : t.core.vertices) top = std::max(top, rotate(p.q, v).z);
+  return p.x.z + p.scale * (top + t.radius);
 }
 
 std::vector<io::PackedTemplate> packed_templates(const std::vector<geometry::ShapeTemplate> &t) {

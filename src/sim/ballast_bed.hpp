@@ -33,8 +33,8 @@ std::unique_ptr<World> bed_world(const io::RunConfig &cfg, const std::vector<geo
 TimeStepReport finish_bed(World &w, const io::RunConfig &cfg, const BedPhysics &physics,
                           const parallel::Comm &comm = {});
 
-/// Highest point of owned particle i (m): its core's highest vertex + its dilation radius.
-Real top_of(const World &w, int i);
+/// Highest point of body p (m): its core's highest vertex + its dilation radius.
+Real top_of(const World &w, const particles::Particle &p);
 
 /// Templates to the file's form (body-frame core vertices and radius) and back. Reading rebuilds
 /// each template from its vertices and re-expresses every stone's pose in the rebuilt template's

@@ -24,8 +24,9 @@ struct PackPlan {
   std::unique_ptr<World> world;
   TimeStepReport time_step;
 };
-PackPlan plan_packing(const io::RunConfig &cfg);
-/// Deposits, trims, settles and relaxes the planned stones (progress lines to log).
+PackPlan plan_packing(const io::RunConfig &cfg, const parallel::Comm &comm = {});
+/// Deposits, trims, settles and relaxes the planned stones (progress lines to log) on the ranks
+/// of the plan's World (collective: every rank returns the same packing).
 io::Packing pack_ballast(const io::RunConfig &cfg, PackPlan plan, RunLog &log);
 void print_packing_report(RunLog &log, const io::PackingReport &r);
 

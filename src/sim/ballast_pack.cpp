@@ -24,16 +24,19 @@ struct Calm {
   Real max_speed = 0, ke = 0; ///< m/s, J per stone
 };
 
+/// (collective)
 Calm calm_of(const World &w) {
   Calm c;
   const particles::ParticleStore &s = w.store();
-  int n = 0;
+  std::int64_t n = 0;
   for (int i = 0; i < s.n_owned(); ++i) {
     if (integration::motion_of(s.flags[i]) != integration::Motion::Free) continue;
     c.max_speed = std::max(c.max_speed, norm(s.v[i]));
     ++n;
   }
-  c.ke = (w.kinetic_translational() + w.kinetic_rotational()) / std::max(n, 1);
+  c.max_speed = w.comm().max(c.max_speed);
+  n = w.comm().sum(n);
+  c.ke = (w.kinetic_translational() + w.kinetic_rotational()) / static_cast<Real>(std::max<std::int64_t>(n, 1));
   return c;
 }
 
@@ -50,7 +53,7 @@ Calm deposit(World &w, const io::RunConfig &cfg, Real min_time, Real max_time, c
     for (std::int64_t k = 0; k < check; ++k) w.step();
     const Calm c = calm_of(w);
     const Real t = w.time() - t_start;
-    if (wall.elapsed() >= next_line) {
+    if (w.comm().any(w.comm().root() && wall.elapsed() >= next_line)) { // rank 0's clock decides
       log.line(fmt::format("pack {:8s} t = {:7.4f} s  max speed {:9.3e} m/s  KE/stone {:9.3e} J  contacts {:6d}  "
                            "{:8.0f} steps/s",
                            stage, t, c.max_speed, c.ke, w.contacts(), w.steps() / std::max(wall.elapsed(), 1e-9)));
@@ -70,11 +73,10 @@ Calm deposit(World &w, const io::RunConfig &cfg, Real min_time, Real max_time, c
   }
 }
 
-std::vector<io::PackedStone> stones_of(const World &w) {
+/// Every stone, sorted by gid (collective).
+std::vector<io::PackedStone> stones_of(const std::vector<particles::Particle> &all) {
   std::vector<io::PackedStone> out;
-  const particles::ParticleStore &s = w.store();
-  for (int i = 0; i < s.n_owned(); ++i) out.push_back({s.gid[i], s.shape[i], s.scale[i], s.x[i], s.q[i]});
-  std::sort(out.begin(), out.end(), [](const auto &a, const auto &b) { return a.gid < b.gid; });
+  for (const particles::Particle &p : all) out.push_back({p.gid, p.shape, p.scale, p.x, p.q});
   return out;
 }
 
@@ -87,7 +89,7 @@ Real floor_height(const io::RunConfig &cfg) {
       fmt::format("{}: a ballast deck needs a floor: a [walls.<name>] with normal = [0, 0, 1]", cfg.ballast->where));
 }
 
-PackPlan plan_packing(const io::RunConfig &cfg) {
+PackPlan plan_packing(const io::RunConfig &cfg, const parallel::Comm &comm) {
   const io::BallastSpec &b = *cfg.ballast;
   const io::PackingSpec &p = *cfg.packing;
   PackPlan plan;
@@ -109,7 +111,7 @@ PackPlan plan_packing(const io::RunConfig &cfg) {
         {i, set.shape[i], set.scale[i], at[i], random_rotation(keyed_uniforms(b.seed, i, Purpose::Orientation))});
   const BedPhysics soft{p.stiffness_factor, p.friction, p.drag, p.dt_fraction};
   plan.world = bed_world(cfg, set.templates, plan.stones, soft);
-  plan.time_step = finish_bed(*plan.world, cfg, soft);
+  plan.time_step = finish_bed(*plan.world, cfg, soft, comm);
   return plan;
 }
 
@@ -128,10 +130,12 @@ io::Packing pack_ballast(const io::RunConfig &cfg, PackPlan plan, RunLog &log) {
   const Real gz = std::max(norm(cfg.gravity), Real(1e-12)), h = column_top - floor;
   deposit(*w, cfg, std::sqrt(2 * h / gz) + h * p.drag / gz, p.max_time, "max_time", log, "deposit");
   Real time = w->time();
+  const parallel::Comm comm = w->comm();
 
   // Trim: keep the stones whose centre lies at or below the target thickness; renumber them.
+  std::vector<particles::Particle> all = w->gather();
   std::vector<Vec3> tops;
-  for (int i = 0; i < w->store().n_owned(); ++i) tops.push_back({w->store().x[i].x, w->store().x[i].y, top_of(*w, i)});
+  for (const particles::Particle &s : all) tops.push_back({s.x.x, s.x.y, top_of(*w, s)});
   std::vector<Real> by_size = set.size;
   std::sort(by_size.begin(), by_size.end());
   const Real d50 = by_size[by_size.size() / 2];
@@ -142,7 +146,7 @@ io::Packing pack_ballast(const io::RunConfig &cfg, PackPlan plan, RunLog &log) {
                              p.where, deposited, p.thickness, 1.1 * b.count * p.thickness / deposited));
   std::vector<io::PackedStone> kept;
   std::vector<Real> sizes;
-  for (const io::PackedStone &s : stones_of(*w)) {
+  for (const io::PackedStone &s : stones_of(all)) {
     if (s.x.z - floor > p.thickness) continue;
     kept.push_back(s);
     kept.back().gid = static_cast<Gid>(kept.size()) - 1;
@@ -151,21 +155,22 @@ io::Packing pack_ballast(const io::RunConfig &cfg, PackPlan plan, RunLog &log) {
   log.line(
       fmt::format("pack: trimmed to {} stones (centres at most {:g} m above the floor)", kept.size(), p.thickness));
   w = bed_world(cfg, set.templates, kept, soft);
-  finish_bed(*w, cfg, soft);
+  finish_bed(*w, cfg, soft, comm);
   deposit(*w, cfg, 0.02, p.max_time, "max_time", log, "settle");
   time += w->time();
   // Relax at the deck's stiffness: the soft contacts' larger overlaps would otherwise jolt the bed
   // when the loading run restores G.
   const BedPhysics stiff{1, p.friction, p.drag, 0};
-  w = bed_world(cfg, set.templates, stones_of(*w), stiff);
-  const TimeStepReport ts_stiff = finish_bed(*w, cfg, stiff);
+  w = bed_world(cfg, set.templates, stones_of(w->gather()), stiff);
+  const TimeStepReport ts_stiff = finish_bed(*w, cfg, stiff, comm);
   log.line(fmt::format("pack: relaxing at the deck's stiffness, drag {:g} 1/s, dt = {:.4g} s", p.drag, ts_stiff.dt));
   const Calm calm = deposit(*w, cfg, 0.01, p.max_relax_time, "max_relax_time", log, "relax");
   time += w->time();
 
   io::Packing out;
   out.templates = packed_templates(set.templates);
-  out.stones = stones_of(*w);
+  all = w->gather();
+  out.stones = stones_of(all);
   out.material = b.material;
   out.box = w->options().box;
   out.deck = cfg.resolved;
@@ -173,15 +178,14 @@ io::Packing pack_ballast(const io::RunConfig &cfg, PackPlan plan, RunLog &log) {
   tops.clear();
   std::vector<Real> masses;
   Real solid = 0;
-  const particles::ParticleStore &s = w->store();
-  for (int i = 0; i < s.n_owned(); ++i) {
-    tops.push_back({s.x[i].x, s.x[i].y, top_of(*w, i)});
-    masses.push_back(s.mass[i]);
-    r.mass += s.mass[i];
-    solid += s.mass[i] / w->material(s.material[i]).density;
+  for (const particles::Particle &s : all) { // in gid order: the same sums on any ranks
+    tops.push_back({s.x.x, s.x.y, top_of(*w, s)});
+    masses.push_back(s.mass);
+    r.mass += s.mass;
+    solid += s.mass / w->material(s.material).density;
   }
   const Vec3 lo = cfg.domain.lo, hi = cfg.domain.hi;
-  r.count = s.n_owned();
+  r.count = static_cast<int>(all.size());
   r.target_thickness = p.thickness;
   r.thickness = scenario::mean_surface_height(tops, lo, hi, d50) - floor;
   r.porosity = 1 - solid / ((hi.x - lo.x) * (hi.y - lo.y) * r.thickness);

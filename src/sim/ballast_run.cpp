@@ -89,7 +89,7 @@ Gid add_sleeper(World &w, const io::RunConfig &cfg, const io::LoadSpec &load) {
       if (box.periodic[a]) d -= len[a] * std::round(d / len[a]);
       under = under && std::abs(d) < sp.size[a] / 2 + reach;
     }
-    if (under) top = std::max(top, detail::top_of(w, i));
+    if (under) top = std::max(top, detail::top_of(w, s.get(i)));
   }
   BodyInit b;
   b.shape = shape;
@@ -106,15 +106,6 @@ Gid add_sleeper(World &w, const io::RunConfig &cfg, const io::LoadSpec &load) {
   const Gid g = w.add_body(b);
   w.set_load(g, [load](Real time) { return Vec3{0, 0, -load_at(load, time)}; });
   return g;
-}
-
-/// Packing runs on one rank in this version (throws a CollectiveError on several).
-void check_serial_packing(const RunOptions &opt, const io::RunConfig &cfg) {
-  if (opt.comm.serial()) return;
-  throw CollectiveError(fmt::format("{}: packing a bed runs on one rank in this version, but this is a run on {} "
-                                    "ranks; pack without mpirun (`polydem pack {} -o DIR`), then load the packing "
-                                    "on any number of ranks (`mpirun -n {} polydem run {} --packing DIR/packing.h5`)",
-                                    cfg.file, opt.comm.size(), opt.deck, opt.comm.size(), opt.deck));
 }
 
 } // namespace
@@ -134,8 +125,7 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
       check_packing(cfg, packing, opt.packing);
     });
   } else {
-    check_serial_packing(opt, cfg);
-    plan = detail::plan_packing(cfg);
+    plan = collectively([&] { return detail::plan_packing(cfg, opt.comm); });
   }
   std::string packing_path = opt.packing;
   // The bed and the sleeper, started on every rank (collective); from a given packing this comes
@@ -166,10 +156,15 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
     } catch (const Unstable &e) {
       log.line(fmt::format("polydem: error: {}", e.what()));
       return 2;
+    } catch (const CollectiveError &) {
+      throw;
+    } catch (const Error &e) { // from the stages' checks, on values every rank shares
+      throw CollectiveError(e.what());
     }
     detail::print_packing_report(log, packed.report);
     packing_path = (dir / "packing.h5").string();
-    io::write_packing(packing_path, packed);
+    if (opt.comm.root()) io::write_packing(packing_path, packed); // the gathered packing
+    opt.comm.barrier();
     packing = io::read_packing(packing_path); // the loading run always starts from the file's bits
     start_bed();
   }
@@ -239,10 +234,10 @@ int pack_deck(const RunOptions &opt, std::ostream &console) {
   const io::RunConfig cfg = collectively([&] { return io::read_run_config(opt.deck, opt.overrides); });
   if (!cfg.ballast)
     throw CollectiveError(fmt::format("{}: `polydem pack` needs a [ballast] deck (docs/ballast.md)", opt.deck));
-  check_serial_packing(opt, cfg);
-  detail::PackPlan plan = detail::plan_packing(cfg); // every input checked before anything is written
+  // Every input checked before anything is written.
+  detail::PackPlan plan = collectively([&] { return detail::plan_packing(cfg, opt.comm); });
   const std::filesystem::path dir = detail::make_output_dir(opt);
-  RunLog log(console, (dir / "log.txt").string());
+  RunLog log(console, (dir / "log.txt").string(), opt.comm.root());
   log.line(fmt::format("{} — pack {}", opt.version, cfg.file));
   io::Packing p;
   try {
@@ -250,9 +245,13 @@ int pack_deck(const RunOptions &opt, std::ostream &console) {
   } catch (const Unstable &e) {
     log.line(fmt::format("polydem: error: {}", e.what()));
     return 2;
+  } catch (const CollectiveError &) {
+    throw;
+  } catch (const Error &e) { // from the stages' checks, on values every rank shares
+    throw CollectiveError(e.what());
   }
   detail::print_packing_report(log, p.report);
-  io::write_packing((dir / "packing.h5").string(), p);
+  if (opt.comm.root()) io::write_packing((dir / "packing.h5").string(), p); // the gathered packing
   log.line(fmt::format("packing in {}/packing.h5", dir.string()));
   return 0;
 }

@@ -35,7 +35,6 @@ set(cli_cases
     run_set_override
     run_unstable
     run_missing_deck
-    pack_parallel_refused
     pack_not_ballast
     pack_column_too_tall
     pack_bed_too_thin

@@ -410,17 +410,6 @@ case_run_missing_deck() {
   expect_nothing_written "$work/o"
 }
 
-case_pack_parallel_refused() {
-  write_ballast_deck "$work/bed.toml"
-  rc=0
-  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpiexec -n 2 --oversubscribe \
-    "$polydem" pack "$work/bed.toml" -o "$work/o" >out 2>err || rc=$?
-  [[ $rc -eq 1 ]] || fail "exited with $rc, expected 1"
-  [[ $(grep -c "packing a bed runs on one rank" err) -eq 1 ]] || fail "expected the reason once: $(cat err)"
-  grep -qF "polydem run $work/bed.toml --packing DIR/packing.h5" err || fail "stderr lacks the way out: $(cat err)"
-  expect_nothing_written "$work/o"
-}
-
 case_plot_series() {
   write_deck "$work/deck.toml"
   expect_ok run "$work/deck.toml" -o "$work/o"

@@ -52,6 +52,25 @@ foreach(np 2 3)
   list(APPEND mpi_cli_tests mpi.settle_bisection_repartitioned_np${np})
 endforeach()
 
+# Packing on several ranks: the same stones bit for bit as the 1-rank fixture; a run that packs
+# first on 2 ranks: the same packing and results as the 1-rank run that packs first.
+set(bed_work ${PROJECT_BINARY_DIR}/tests/regression/small_bed)
+foreach(np 2 3)
+  add_test(NAME mpi.pack_np${np}
+           COMMAND bash -c "set -e; rm -rf '${mpi_work}/pack_np${np}'
+                            ${launch} ${np} --oversubscribe '$<TARGET_FILE:polydem>' pack '${bed}' -o '${mpi_work}/pack_np${np}' > /dev/null
+                            '${POLYDEM_MPI_PYTHON}' '${PROJECT_SOURCE_DIR}/tests/regression/same_packing.py' '${bed_packing}' '${mpi_work}/pack_np${np}/packing.h5'")
+  set_tests_properties(mpi.pack_np${np} PROPERTIES FIXTURES_REQUIRED small_bed_packing PROCESSORS ${np})
+  list(APPEND mpi_cli_tests mpi.pack_np${np})
+endforeach()
+add_test(NAME mpi.run_packs_first_np2
+         COMMAND bash -c "set -e; rm -rf '${mpi_work}/direct_np2'
+                          ${launch} 2 --oversubscribe '$<TARGET_FILE:polydem>' run '${bed}' -o '${mpi_work}/direct_np2' > /dev/null
+                          ${same} '${bed_work}/direct' '${mpi_work}/direct_np2'")
+set_tests_properties(mpi.run_packs_first_np2 PROPERTIES DEPENDS regression.run_packs_first PROCESSORS 2
+                     FIXTURES_REQUIRED small_bed_packing)
+list(APPEND mpi_cli_tests mpi.run_packs_first_np2)
+
 # Errors: one message from rank 0, a clean exit on every rank, no hang.
 add_test(NAME mpi.more_ranks_than_busy_cells
          COMMAND bash -c "out=$(${launch} 4 --oversubscribe '$<TARGET_FILE:polydem>' run '${CMAKE_CURRENT_SOURCE_DIR}/two_balls.toml' -o '${mpi_work}/few' 2>&1); rc=$?

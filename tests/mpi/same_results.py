@@ -56,6 +56,9 @@ def compare_h5(pa, pb, errors):
                 x, y = a[()], b[()]
                 if a.shape != b.shape or a.dtype != b.dtype:
                     errors.append(f"{pa.name}:/{name}: shape/type {a.shape} {a.dtype} vs {b.shape} {b.dtype}")
+                elif np.asarray(x).dtype == object:  # variable-length strings: compare the values
+                    if np.asarray(x).tolist() != np.asarray(y).tolist():
+                        errors.append(f"{pa.name}:/{name}: values differ")
                 elif np.asarray(x).tobytes() != np.asarray(y).tobytes():
                     xa, ya = np.asarray(x), np.asarray(y)
                     where = np.argwhere(xa != ya) if xa.dtype.kind in "fiu" else []
