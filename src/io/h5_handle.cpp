@@ -111,6 +111,13 @@ Handle create_file(const std::string &path, MPI_Comm comm) {
   return Handle(check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), w, "create file"), H5Fclose);
 }
 
+Handle open_file(const std::string &path) {
+  const Where w{path, ""};
+  Handle fapl(check_id(H5Pcreate(H5P_FILE_ACCESS), w, "create a file-access list for"), H5Pclose);
+  check(H5Pset_fapl_sec2(fapl.get()), w, "select the sec2 driver for");
+  return Handle(check_id(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()), w, "open file"), H5Fclose);
+}
+
 void create_group(const Handle &file, const std::string &path, const std::string &name) {
   const Where w{path, name};
   Handle g(check_id(H5Gcreate2(file.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), w, "create group"),

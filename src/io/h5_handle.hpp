@@ -87,6 +87,8 @@ hid_t mem_type(Kind k);  ///< the matching native type
 Handle create_file(const std::string &path);
 /// Collective over `comm`: creates (truncates) `path` with the MPI-IO driver (parallel HDF5).
 Handle create_file(const std::string &path, MPI_Comm comm);
+/// Opens the existing file `path` for reading and writing with the default (sec2) driver.
+Handle open_file(const std::string &path);
 /// Creates the group `name` (absolute path in the file) and closes it.
 void create_group(const Handle &file, const std::string &path, const std::string &name);
 /// H5Fflush of the whole file (to the operating system; no fsync).

@@ -163,7 +163,12 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
     }
     detail::print_packing_report(log, packed.report);
     packing_path = (dir / "packing.h5").string();
-    if (opt.comm.root()) io::write_packing(packing_path, packed); // the gathered packing
+    { // each rank writes its own slice of the gathered bed (rows [r N / P, (r + 1) N / P) by gid)
+      const std::size_t n_all = packed.stones.size(), n_ranks = opt.comm.size(), rank = opt.comm.rank();
+      const std::span<const io::PackedStone> mine(packed.stones.data() + rank * n_all / n_ranks,
+                                                  packed.stones.data() + (rank + 1) * n_all / n_ranks);
+      collectively([&] { io::write_packing(opt.comm, packing_path, packed, mine); });
+    }
     opt.comm.barrier();
     packing = io::read_packing(packing_path); // the loading run always starts from the file's bits
     start_bed();
@@ -251,7 +256,12 @@ int pack_deck(const RunOptions &opt, std::ostream &console) {
     throw CollectiveError(e.what());
   }
   detail::print_packing_report(log, p.report);
-  if (opt.comm.root()) io::write_packing((dir / "packing.h5").string(), p); // the gathered packing
+  { // each rank writes its own slice of the gathered bed (rows [r N / P, (r + 1) N / P) by gid)
+    const std::size_t n_all = p.stones.size(), n_ranks = opt.comm.size(), rank = opt.comm.rank();
+    const std::span<const io::PackedStone> mine(p.stones.data() + rank * n_all / n_ranks,
+                                                p.stones.data() + (rank + 1) * n_all / n_ranks);
+    collectively([&] { io::write_packing(opt.comm, (dir / "packing.h5").string(), p, mine); });
+  }
   log.line(fmt::format("packing in {}/packing.h5", dir.string()));
   return 0;
 }

@@ -53,6 +53,17 @@ bool World::is_big_gid(Gid g) const { return std::binary_search(big_gids_.begin(
 
 Gid World::computing_body(Gid a, Gid b) const { return a < 0 || is_big_gid(a) ? b : a; }
 
+void World::remove_body(int i) {
+  // The store moves its last owned body into i; the per-body vectors follow (ghosts are dropped).
+  big_.resize(store_.n_owned());
+  const int last = store_.n_owned() - 1;
+  axes_[i] = axes_[last];
+  big_[i] = big_[last];
+  axes_.pop_back();
+  big_.pop_back();
+  store_.remove_owned(i);
+}
+
 void World::keep_my_share() {
   const parallel::Comm &c = opt_.comm;
   for (int i = 0; i < store_.n_owned(); ++i)
@@ -62,12 +73,7 @@ void World::keep_my_share() {
   // Every rank holds every body: keep every size()-th one; the first partition sends them home.
   for (int i = store_.n_owned() - 1; i >= 0; --i) {
     if (i % c.size() == c.rank()) continue;
-    const int last = store_.n_owned() - 1;
-    axes_[i] = axes_[last];
-    big_[i] = big_[last];
-    axes_.pop_back();
-    big_.pop_back();
-    store_.remove_owned(i);
+    remove_body(i);
   }
 }
 
@@ -132,16 +138,11 @@ void World::migrate() {
         },
         histories[r]);
   }
+  big_.resize(store_.n_owned()); // the ghosts' flags go: arrivals are appended to the owned ones
   for (int i = store_.n_owned() - 1; i >= 0; --i) {
     if (leaving_rank[i] < 0) continue;
-    const int last = store_.n_owned() - 1;
-    axes_[i] = axes_[last];
-    big_[i] = big_[last];
-    axes_.pop_back();
-    big_.pop_back();
-    store_.remove_owned(i);
+    remove_body(i);
   }
-  big_.resize(store_.n_owned());
   for (const auto &from : c.exchange(out))
     for (const Migrant &m : from) {
       store_.add_owned(m.p);

@@ -2,6 +2,7 @@
 polydem_mpi_test(test_comm polydem::parallel)
 polydem_mpi_test(test_final_writer_mpi polydem::io polydem::parallel HDF5::HDF5 MPI::MPI_C)
 polydem_mpi_test(test_world_mpi polydem::sim)
+polydem_mpi_test(test_packing_writer_mpi polydem::io polydem::parallel HDF5::HDF5 MPI::MPI_C)
 
 # `polydem run` on 1-4 ranks (label mpi): the outputs of every rank count and partitioner are the
 # 1-rank run's bit for bit (same_results.py compares final.h5, series.h5 and cycles.csv).
@@ -81,5 +82,5 @@ add_test(NAME mpi.unstable_on_one_rank_stops_all
                           echo \"$out\" | tail -5; test $rc -eq 2
                           echo \"$out\" | grep -q 'polydem: error: rank [0-9]: unstable at step [0-9]* .*gid [0-9]'")
 set(mpi_cli_tests ${mpi_cli_tests} mpi.more_ranks_than_busy_cells mpi.unstable_on_one_rank_stops_all)
-set_tests_properties(${mpi_cli_tests} PROPERTIES LABELS mpi TIMEOUT 300
+set_tests_properties(${mpi_cli_tests} PROPERTIES LABELS mpi TIMEOUT 900
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

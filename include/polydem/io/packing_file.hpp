@@ -25,11 +25,13 @@
 // lo < hi on every axis; the three sieve arrays of equal length. report.count is written as
 // given (it is not checked against the number of stones).
 
+#include <span>
 #include <string>
 #include <vector>
 
 #include "polydem/core/box.hpp"
 #include "polydem/core/quat.hpp"
+#include "polydem/parallel/comm.hpp"
 
 namespace polydem::io {
 
@@ -72,6 +74,22 @@ struct Packing {
 /// naming the path (and, for a packing that breaks the rules above, the offending object)
 /// before touching any file when `p` is invalid, and leaving no temporary behind on failure.
 void write_packing(const std::string &path, const Packing &p);
+
+/// Collective over `comm`: writes the packing whose stones are spread over the ranks, each rank
+/// passing its own stones `mine` (in any order; p.stones is ignored and may be empty) and the same
+/// metadata in `p` (templates, material, box, report, deck). The file is the one the serial
+/// write_packing writes for p with stones = the union of every rank's `mine` sorted by gid: the
+/// same objects, types, shapes, attributes and values. Every rank checks the rules above on its
+/// metadata and its stones before any file is touched (a gid given by two ranks, or twice, breaks
+/// "strictly increasing"); the metadata written is rank 0's. On any failure every rank throws
+/// the same polydem::Error naming the path (the first rule broken in file order, or the first
+/// failing rank's write error), no rank waits for ever, and no temporary is left. Parallel HDF5
+/// cannot write variable-length strings to a dataset, so the stones are written collectively
+/// (MPI-IO driver) and rank 0 then adds the attributes, /box, /templates and /report to the
+/// closed temporary before it syncs and renames it. A serial `comm` writes as the serial
+/// overload does.
+void write_packing(const parallel::Comm &comm, const std::string &path, const Packing &p,
+                   std::span<const PackedStone> mine);
 
 /// Reads a packing file. Throws polydem::Error naming the path and, where relevant, the
 /// dataset or attribute that is missing or malformed, or the format mismatch.

@@ -229,6 +229,7 @@ private:
   void compute_forces();
   void check_state() const;
   // Parallel pieces (world_domain.cpp): all collective.
+  void remove_body(int i); ///< owned body i leaves this rank (its place taken by the last owned body)
   void keep_my_share();
   void partition_cells(bool first);
   void migrate();
