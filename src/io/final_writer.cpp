@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "agreement.hpp"
 #include "h5_handle.hpp"
 #include "polydem/core/error.hpp"
 
@@ -123,34 +124,6 @@ void write_serial(const std::string &path, const Rows &r, Real time, std::int64_
     throw;
   }
 }
-
-/// Runs the steps of a collective write and agrees after each: once any rank has failed, every
-/// rank skips the remaining steps; raise() then throws the first failing rank's message on all.
-class Agreement {
-public:
-  explicit Agreement(const parallel::Comm &comm) : comm_(comm) {}
-  /// Runs f unless a rank has failed, then agrees (one MPI_Allreduce).
-  template <class F> void step(F &&f) {
-    if (failed_) return;
-    try {
-      f();
-    } catch (const std::exception &e) {
-      message_ = e.what();
-    }
-    failed_ = comm_.any(!message_.empty());
-  }
-  bool failed() const { return failed_; }
-  [[noreturn]] void raise() const {
-    std::string msg = message_;
-    comm_.broadcast(msg, comm_.first(!message_.empty()));
-    throw Error(msg);
-  }
-
-private:
-  const parallel::Comm &comm_;
-  std::string message_;
-  bool failed_ = false;
-};
 
 /// Row positions of this rank's (sorted) gids in the sorted union of all ranks' gids.
 std::vector<hsize_t> global_rows(const parallel::Comm &comm, const std::string &path, const std::vector<Gid> &mine,

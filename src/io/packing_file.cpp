@@ -21,6 +21,7 @@
 
 #include <fmt/format.h>
 
+#include "agreement.hpp"
 #include "h5_handle.hpp"
 #include "packing_check.hpp"
 #include "polydem/core/error.hpp"
@@ -350,35 +351,6 @@ void write_serial(const std::string &path, const Packing &p, std::span<const Pac
   }
 }
 
-/// Runs the steps of a collective write and agrees after each: once any rank has failed, every
-/// rank skips the remaining steps; raise() then throws the first failing rank's message on all.
-class Agreement {
-public:
-  explicit Agreement(const parallel::Comm &comm) : comm_(comm) {}
-  /// Runs f unless a rank has failed, then agrees (one MPI_Allreduce).
-  template <class F> void step(F &&f) {
-    if (failed_) return;
-    try {
-      f();
-    } catch (const std::exception &e) {
-      message_ = e.what();
-      if (message_.empty()) message_ = "unknown error";
-    }
-    failed_ = comm_.any(!message_.empty());
-  }
-  bool failed() const { return failed_; }
-  [[noreturn]] void raise(const std::string &path) const {
-    std::string msg = message_;
-    comm_.broadcast(msg, comm_.first(!message_.empty()));
-    throw Error(fmt::format("packing '{}': cannot write it: {}", path, msg));
-  }
-
-private:
-  const parallel::Comm &comm_;
-  std::string message_;
-  bool failed_ = false;
-};
-
 /// The collective write: the stones by every rank at their rows (parallel HDF5), then the rest
 /// by rank 0 alone (sec2: parallel HDF5 1.10 cannot write /templates/name, variable-length
 /// strings), then rank 0 syncs and renames the temporary.
@@ -421,7 +393,7 @@ void write_collective(const parallel::Comm &comm, const std::string &path, const
   if (ok.failed()) {
     file = h5::Handle(); // collective close, errors ignored, before the .tmp goes
     if (comm.root()) remove_tmp(tmp);
-    ok.raise(path);
+    ok.raise(fmt::format("packing '{}': cannot write it: ", path));
   }
 }
 

@@ -108,6 +108,21 @@ Gid add_sleeper(World &w, const io::RunConfig &cfg, const io::LoadSpec &load) {
   return g;
 }
 
+/// pack_ballast, or nothing when it went unstable (logged); its checks' errors are collective
+/// (every rank computes the same values).
+std::optional<io::Packing> pack_logged(const io::RunConfig &cfg, detail::PackPlan plan, RunLog &log) {
+  try {
+    return detail::pack_ballast(cfg, std::move(plan), log);
+  } catch (const Unstable &e) {
+    log.line(fmt::format("polydem: error: {}", e.what()));
+    return std::nullopt;
+  } catch (const CollectiveError &) {
+    throw;
+  } catch (const Error &e) {
+    throw CollectiveError(e.what());
+  }
+}
+
 } // namespace
 
 int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &console) {
@@ -150,17 +165,9 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
   RunLog log(console, (dir / "log.txt").string(), opt.comm.root());
   if (plan) {
     log.line(fmt::format("{} — no --packing given: packing {} first", opt.version, cfg.file));
-    io::Packing packed;
-    try {
-      packed = detail::pack_ballast(cfg, std::move(*plan), log);
-    } catch (const Unstable &e) {
-      log.line(fmt::format("polydem: error: {}", e.what()));
-      return 2;
-    } catch (const CollectiveError &) {
-      throw;
-    } catch (const Error &e) { // from the stages' checks, on values every rank shares
-      throw CollectiveError(e.what());
-    }
+    std::optional<io::Packing> maybe = pack_logged(cfg, std::move(*plan), log);
+    if (!maybe) return 2;
+    io::Packing &packed = *maybe;
     detail::print_packing_report(log, packed.report);
     packing_path = (dir / "packing.h5").string();
     { // each rank writes its own slice of the gathered bed (rows [r N / P, (r + 1) N / P) by gid)
@@ -244,17 +251,9 @@ int pack_deck(const RunOptions &opt, std::ostream &console) {
   const std::filesystem::path dir = detail::make_output_dir(opt);
   RunLog log(console, (dir / "log.txt").string(), opt.comm.root());
   log.line(fmt::format("{} — pack {}", opt.version, cfg.file));
-  io::Packing p;
-  try {
-    p = detail::pack_ballast(cfg, std::move(plan), log);
-  } catch (const Unstable &e) {
-    log.line(fmt::format("polydem: error: {}", e.what()));
-    return 2;
-  } catch (const CollectiveError &) {
-    throw;
-  } catch (const Error &e) { // from the stages' checks, on values every rank shares
-    throw CollectiveError(e.what());
-  }
+  std::optional<io::Packing> maybe = pack_logged(cfg, std::move(plan), log);
+  if (!maybe) return 2;
+  const io::Packing &p = *maybe;
   detail::print_packing_report(log, p.report);
   { // each rank writes its own slice of the gathered bed (rows [r N / P, (r + 1) N / P) by gid)
     const std::size_t n_all = p.stones.size(), n_ranks = opt.comm.size(), rank = opt.comm.rank();

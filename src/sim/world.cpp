@@ -148,13 +148,7 @@ void World::start() {
   keep_my_share();
   rebuild();
   compute_forces();
-  std::exception_ptr failed;
-  try {
-    check_state();
-  } catch (...) {
-    failed = std::current_exception();
-  }
-  agree(failed);
+  check_state_everywhere();
 }
 
 void World::step() {
@@ -173,6 +167,11 @@ void World::step() {
   compute_forces();
   clock.lap();
   integrate_second_half();
+  check_state_everywhere();
+  times_[static_cast<int>(Phase::Integrate)] += clock.lap();
+}
+
+void World::check_state_everywhere() {
   std::exception_ptr failed;
   try {
     check_state();
@@ -180,7 +179,6 @@ void World::step() {
     failed = std::current_exception();
   }
   agree(failed);
-  times_[static_cast<int>(Phase::Integrate)] += clock.lap();
 }
 
 void World::compute_forces() {

@@ -228,6 +228,7 @@ private:
   void assemble();
   void compute_forces();
   void check_state() const;
+  void check_state_everywhere(); ///< check_state() on every rank, agreed (collective)
   // Parallel pieces (world_domain.cpp): all collective.
   void remove_body(int i); ///< owned body i leaves this rank (its place taken by the last owned body)
   void keep_my_share();
