@@ -126,9 +126,7 @@ const laws::PairLaw &World::pair_law(int a, int b) const {
   return pair_laws_[a * static_cast<int>(materials_.size()) + b];
 }
 
-void World::start() {
-  POLYDEM_VERIFY(!started_, "World::start called twice");
-  POLYDEM_VERIFY(opt_.dt > 0, "World::start: set_options() first");
+void World::mix_pair_laws() {
   const int n = static_cast<int>(materials_.size());
   pair_overrides_.resize(static_cast<size_t>(n) * n, {-1, -1});
   pair_laws_.resize(static_cast<size_t>(n) * n);
@@ -143,6 +141,12 @@ void World::start() {
       }
       pair_laws_[a * n + b] = pair_laws_[b * n + a] = law;
     }
+}
+
+void World::start() {
+  POLYDEM_VERIFY(!started_, "World::start called twice");
+  POLYDEM_VERIFY(opt_.dt > 0, "World::start: set_options() first");
+  mix_pair_laws();
   started_ = true;
   check_big_bodies();
   keep_my_share();

@@ -197,3 +197,60 @@ TEST(WorldMPI, AnErrorOnOneRankIsThrownOnEveryRank) {
     EXPECT_EQ(msg.rfind("rank ", 0), 0u) << msg;
   }
 }
+
+namespace {
+
+/// The whole World's dynamic state from every rank's share (collective).
+sim::DynamicState gather_state(const sim::World &w) {
+  sim::DynamicState s = w.local_state();
+  const parallel::Comm &c = w.comm();
+  s.bodies = c.allgather<sim::DynamicState::Body>(s.bodies);
+  std::sort(s.bodies.begin(), s.bodies.end(), [](const auto &a, const auto &b) { return a.gid < b.gid; });
+  s.contacts = c.allgather<interactions::ContactHistory::Entry>(s.contacts);
+  std::sort(s.contacts.begin(), s.contacts.end(), [](const auto &a, const auto &b) { return a.key < b.key; });
+  return s;
+}
+
+/// A serial run stopped at step `at`, its state restarted on every rank of MPI_COMM_WORLD, and
+/// the parallel state taken at `at` restarted serially: both continue as the uninterrupted run.
+void expect_exact_restart(const Scene &sc, int at, int steps) {
+  const parallel::Comm world = parallel::Comm::world();
+  const Real dt = time_step(sc);
+  auto ref = make_world(sc, parallel::Comm{}, {}, dt), par = make_world(sc, world, {}, dt);
+  ref->start();
+  par->start();
+  for (int s = 0; s < at; ++s) ref->step(), par->step();
+  const sim::DynamicState serial_state = ref->local_state(), par_state = gather_state(*par);
+  ASSERT_EQ(serial_state.bodies.size(), par_state.bodies.size());
+  ASSERT_EQ(serial_state.contacts.size(), par_state.contacts.size());
+  ASSERT_GT(serial_state.contacts.size(), 20u) << "restart in contact";
+  auto from_serial = make_world(sc, world, {}, dt), from_par = make_world(sc, parallel::Comm{}, {}, dt);
+  from_serial->restart(serial_state); // 1 → P ranks
+  from_par->restart(par_state);       // P → 1
+  for (int s = at; s < steps; ++s) ref->step(), from_serial->step(), from_par->step();
+  const std::vector<particles::Particle> a = ref->gather(), b = from_serial->gather(), c = from_par->gather();
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.size(), c.size());
+  int rebuilds_after = 0;
+  for (size_t i = 0; i < a.size(); ++i)
+    for (const particles::Particle *p : {&b[i], &c[i]})
+      ASSERT_TRUE(same(a[i].x, p->x) && same(a[i].q, p->q) && same(a[i].v, p->v) && same(a[i].omega, p->omega) &&
+                  same(a[i].force, p->force) && same(a[i].torque, p->torque))
+          << "gid " << a[i].gid << " after a restart at step " << at << ": x.z " << a[i].x.z << " vs " << p->x.z;
+  rebuilds_after = static_cast<int>(ref->neighbour_builds());
+  EXPECT_GT(rebuilds_after, 2);
+  EXPECT_TRUE(same(ref->elastic_energy(), from_serial->elastic_energy()));
+  EXPECT_TRUE(same(ref->time(), from_par->time()));
+  EXPECT_EQ(ref->steps(), from_serial->steps());
+  EXPECT_EQ(ref->history().size(), static_cast<int>(gather_state(*from_serial).contacts.size()));
+}
+
+} // namespace
+
+TEST(WorldMPI, RestartFromAStateTakenOnAnyRanksContinuesBitwise) { expect_exact_restart({}, 1201, 2000); }
+
+TEST(WorldMPI, RestartWithALoadedBigBodyContinuesBitwise) {
+  Scene sc;
+  sc.sleeper = true;
+  expect_exact_restart(sc, 901, 1600);
+}

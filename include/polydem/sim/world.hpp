@@ -102,6 +102,28 @@ struct DomainOptions {
   std::int64_t rebalance_every = 1000;
 };
 
+/// Everything a started World holds beyond its set-up (shapes, materials, bodies' shapes, scales,
+/// motions, walls, loads, options): what the next step depends on, so a World set up the same way
+/// and restarted from it continues bitwise as the original would have (docs/architecture.md
+/// "Checkpoints"). Taken between steps. The neighbour list is not in it: a restart rebuilds it
+/// from the positions at the last build (`x_at_build`, which the rebuild trigger also measures
+/// from), so it is the list the original run held; the narrow-phase caches start empty (results
+/// do not depend on them).
+struct DynamicState {
+  struct Body {
+    Gid gid = 0;
+    Vec3 x{0, 0, 0};
+    Quat q = Quat::identity();
+    Vec3 v{0, 0, 0}, omega{0, 0, 0}, force{0, 0, 0}, torque{0, 0, 0};
+    Vec3 x_at_build{0, 0, 0}; ///< the position at the last neighbour-list build (wrapped then)
+  };
+  Real time = 0;
+  std::int64_t steps = 0;
+  std::vector<Body> bodies;                                  ///< sorted by gid
+  std::vector<Vec3> wall_points, wall_points_at_build;       ///< per wall, in set-up order
+  std::vector<interactions::ContactHistory::Entry> contacts; ///< sorted by key
+};
+
 struct Options {
   Real dt = 0;
   Vec3 gravity{0, 0, 0};
@@ -142,6 +164,11 @@ public:
   /// each rank the bodies in its cells (collective).
   void start();
 
+  /// Instead of start(), on a World set up as the one `state` was taken from (the same bodies,
+  /// shapes, walls and options): continues from that state (collective; every rank passes the
+  /// whole state). Throws polydem::Error (on every rank alike) when the bodies or walls differ.
+  void restart(const DynamicState &state);
+
   void step();
 
   // Observation. Members marked (collective) are called by every rank and return the global value.
@@ -150,6 +177,10 @@ public:
   const parallel::Comm &comm() const { return opt_.comm; }
   /// Every body, sorted by gid, on every rank (collective).
   std::vector<particles::Particle> gather() const;
+  /// This rank's share of the dynamic state (its owned bodies and the contact histories of the
+  /// pairs it computes; time, steps and walls as every rank has them), between steps. The union
+  /// over the ranks, sorted, is the state of the whole World, the same on any number of ranks.
+  DynamicState local_state() const;
   /// Body `gid`'s state and the prescribed load on it at the last evaluation, on every rank
   /// (collective; throws when no rank has it).
   struct BodyState {
@@ -228,6 +259,7 @@ private:
   void assemble();
   void compute_forces();
   void check_state() const;
+  void mix_pair_laws();
   void check_state_everywhere(); ///< check_state() on every rank, agreed (collective)
   // Parallel pieces (world_domain.cpp): all collective.
   void remove_body(int i); ///< owned body i leaves this rank (its place taken by the last owned body)
