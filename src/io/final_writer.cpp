@@ -1,8 +1,5 @@
 #include "polydem/io/final_writer.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -15,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "agreement.hpp"
+#include "atomic_file.hpp"
 #include "h5_handle.hpp"
 #include "polydem/core/error.hpp"
 
@@ -90,28 +88,6 @@ void write_file(const std::string &path, const Rows &r, Real time, std::int64_t 
     h5::write_array(file, path, name, kind, shape_of(n, cols), data, units);
   });
   file.close({path, ""});
-}
-
-/// fsync(2) of a closed file, so the rename publishes complete data.
-void sync_file(const std::string &path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  POLYDEM_VERIFY(fd >= 0, fmt::format("final: cannot open '{}' to sync it: {}", path, std::strerror(errno)));
-  const int rc = ::fsync(fd);
-  const int err = errno;
-  ::close(fd);
-  POLYDEM_VERIFY(rc == 0, fmt::format("final: cannot sync '{}': {}", path, std::strerror(err)));
-}
-
-void publish(const std::string &tmp, const std::string &path) {
-  sync_file(tmp);
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  POLYDEM_VERIFY(!ec, fmt::format("final: cannot rename '{}' to '{}': {}", tmp, path, ec.message()));
-}
-
-void remove_tmp(const std::string &tmp) {
-  std::error_code ec;
-  if (std::filesystem::is_regular_file(tmp, ec)) std::filesystem::remove(tmp, ec); // never leave a half file
 }
 
 void write_serial(const std::string &path, const Rows &r, Real time, std::int64_t step, const std::string &deck) {

@@ -284,4 +284,27 @@ void Appendable::write_row(hsize_t row, const void *data) {
 
 void Appendable::flush() { check(H5Dflush(dset_.get()), {path_, name_}, "flush dataset"); }
 
+/// A 1-D dataset of variable-length UTF-8 strings, with a `units` attribute.
+void write_strings(const Handle &file, const std::string &path, const std::string &name,
+                   const std::vector<std::string> &values, const char *units) {
+  const Where w{path, name};
+  Handle type(check_id(H5Tcopy(H5T_C_S1), w, "create the string type of dataset"), H5Tclose);
+  check(H5Tset_size(type.get(), H5T_VARIABLE), w, "create the string type of dataset");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), w, "create the string type of dataset");
+  const hsize_t n = values.size();
+  Handle space(check_id(H5Screate_simple(1, &n, nullptr), w, "create the dataspace of dataset"), H5Sclose);
+  Handle dset(
+      check_id(H5Dcreate2(file.get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                   w, "create dataset"),
+      H5Dclose);
+  std::vector<const char *> text;
+  text.reserve(values.size());
+  for (const std::string &s : values) text.push_back(s.c_str());
+  if (n > 0)
+    check(H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), w, "write dataset");
+  write_attribute(file, w, "units", std::string(units));
+  dset.close(w);
+}
+
+
 } // namespace polydem::io::h5

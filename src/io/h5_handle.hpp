@@ -99,6 +99,10 @@ void write_attribute(const Handle &file, const Where &where, const char *name, c
 void write_attribute(const Handle &file, const Where &where, const char *name, double value);
 void write_attribute(const Handle &file, const Where &where, const char *name, std::int64_t value);
 
+/// A 1-D dataset of variable-length UTF-8 strings, with a `units` attribute.
+void write_strings(const Handle &file, const std::string &path, const std::string &name,
+                   const std::vector<std::string> &values, const char *units);
+
 /// A fixed-size contiguous dataset `name` (absolute path) of shape `dims` (a 0 extent is
 /// allowed), written at once from `data` (native, row-major) and given a `units` attribute.
 void write_array(const Handle &file, const std::string &path, const std::string &name, Kind kind,

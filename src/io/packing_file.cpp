@@ -3,9 +3,6 @@
 
 #include "polydem/io/packing_file.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -22,8 +19,10 @@
 #include <fmt/format.h>
 
 #include "agreement.hpp"
+#include "atomic_file.hpp"
 #include "h5_handle.hpp"
 #include "packing_check.hpp"
+#include "template_group.hpp"
 #include "polydem/core/error.hpp"
 
 namespace polydem::io {
@@ -175,28 +174,6 @@ void check(const Packing &p, const std::string &path) {
 
 namespace {
 
-/// A 1-D dataset of variable-length UTF-8 strings, with a `units` attribute.
-void write_strings(const h5::Handle &file, const std::string &path, const std::string &name,
-                   const std::vector<std::string> &values, const char *units) {
-  const h5::Where w{path, name};
-  h5::Handle type(h5::check_id(H5Tcopy(H5T_C_S1), w, "create the string type of dataset"), H5Tclose);
-  h5::check(H5Tset_size(type.get(), H5T_VARIABLE), w, "create the string type of dataset");
-  h5::check(H5Tset_cset(type.get(), H5T_CSET_UTF8), w, "create the string type of dataset");
-  const hsize_t n = values.size();
-  h5::Handle space(h5::check_id(H5Screate_simple(1, &n, nullptr), w, "create the dataspace of dataset"), H5Sclose);
-  h5::Handle dset(
-      h5::check_id(H5Dcreate2(file.get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                   w, "create dataset"),
-      H5Dclose);
-  std::vector<const char *> text;
-  text.reserve(values.size());
-  for (const std::string &s : values) text.push_back(s.c_str());
-  if (n > 0)
-    h5::check(H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), w, "write dataset");
-  h5::write_attribute(file, w, "units", std::string(units));
-  dset.close(w);
-}
-
 /// A 1-D attribute of 3 values on the object `w.object`.
 void write_attribute3(const h5::Handle &file, const h5::Where &w, const char *name, h5::Kind kind, const void *data) {
   const std::string action = fmt::format("write attribute '{}' of", name);
@@ -219,25 +196,6 @@ void write_box(const h5::Handle &file, const std::string &path, const Box &box) 
   write_attribute3(file, w, "lo", h5::Kind::Float64, lo);
   write_attribute3(file, w, "hi", h5::Kind::Float64, hi);
   write_attribute3(file, w, "periodic", h5::Kind::Int32, periodic);
-}
-
-void write_templates(const h5::Handle &file, const std::string &path, const std::vector<PackedTemplate> &templates) {
-  using h5::Kind;
-  std::vector<std::string> names;
-  std::vector<Real> radius, vertices;
-  std::vector<std::int64_t> offsets{0};
-  for (const PackedTemplate &t : templates) {
-    names.push_back(t.name);
-    radius.push_back(t.radius);
-    for (const Vec3 &v : t.vertices) vertices.insert(vertices.end(), {v.x, v.y, v.z});
-    offsets.push_back(offsets.back() + static_cast<std::int64_t>(t.vertices.size()));
-  }
-  const hsize_t n_t = templates.size(), n_v = vertices.size() / 3;
-  h5::create_group(file, path, "/templates");
-  write_strings(file, path, "/templates/name", names, "1");
-  h5::write_array(file, path, "/templates/radius", Kind::Float64, {n_t}, radius.data(), "m");
-  h5::write_array(file, path, "/templates/vertex_offsets", Kind::Int64, {n_t + 1}, offsets.data(), "1");
-  h5::write_array(file, path, "/templates/vertices", Kind::Float64, {n_v, 3}, vertices.data(), "m");
 }
 
 /// Stones as the datasets' rows (native, row-major).
@@ -311,29 +269,6 @@ void write_file(const std::string &path, const Packing &p, std::span<const Packe
   write_report(file, path, p.report);
   h5::flush(file, path);
   file.close({path, ""});
-}
-
-/// fsync(2) of a closed file, so the rename publishes complete data.
-void sync_file(const std::string &path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  POLYDEM_VERIFY(fd >= 0, fmt::format("cannot open '{}' to sync it: {}", path, std::strerror(errno)));
-  const int rc = ::fsync(fd);
-  const int err = errno;
-  ::close(fd);
-  POLYDEM_VERIFY(rc == 0, fmt::format("cannot sync '{}': {}", path, std::strerror(err)));
-}
-
-void remove_tmp(const std::string &tmp) {
-  std::error_code ec;
-  if (std::filesystem::is_regular_file(tmp, ec)) std::filesystem::remove(tmp, ec); // never leave a half file
-}
-
-/// Syncs the closed `tmp` and renames it onto `path`.
-void publish(const std::string &tmp, const std::string &path) {
-  sync_file(tmp);
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  POLYDEM_VERIFY(!ec, fmt::format("cannot rename '{}' to '{}': {}", tmp, path, ec.message()));
 }
 
 /// The serial write of a checked packing: p's metadata and `stones` (sorted by gid).

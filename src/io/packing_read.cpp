@@ -10,7 +10,8 @@
 
 #include <fmt/format.h>
 
-#include "h5_handle.hpp"
+#include "h5_reader.hpp"
+#include "template_group.hpp"
 #include "packing_check.hpp"
 #include "polydem/core/error.hpp"
 #include "polydem/io/packing_file.hpp"
@@ -19,172 +20,8 @@ namespace polydem::io {
 
 namespace {
 
-constexpr hsize_t any = std::numeric_limits<hsize_t>::max(); ///< an extent read, not checked
-
-template <class T> struct Array {
-  std::vector<hsize_t> dims;
-  std::vector<T> data;
-};
-
-class Reader {
-public:
-  explicit Reader(const std::string &path) : path_(path) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) fail("", "does not exist");
-    const h5::Where w{path_, ""};
-    h5::Handle fapl(h5::check_id(H5Pcreate(H5P_FILE_ACCESS), w, "create a file-access list for"), H5Pclose);
-    h5::check(H5Pset_fapl_sec2(fapl.get()), w, "select the sec2 driver for");
-#if H5_VERSION_GE(1, 12, 0)
-    const htri_t is_hdf5 = H5Fis_accessible(path.c_str(), fapl.get());
-#else
-    const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
-#endif
-    if (is_hdf5 == 0) fail("", "is not an HDF5 file");
-    file_ = h5::Handle(h5::check_id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), w, "open file"), H5Fclose);
-  }
-
-  [[noreturn]] void fail(std::string_view object, std::string_view what) const {
-    if (object.empty()) throw Error(fmt::format("packing '{}': {}", path_, what));
-    throw Error(fmt::format("packing '{}': {} {}", path_, object, what));
-  }
-
-  void require_group(const std::string &name) const {
-    if (H5Lexists(file_.get(), name.c_str(), H5P_DEFAULT) <= 0) fail(fmt::format("group {}", name), "is missing");
-    h5::Handle o(h5::check_id(H5Oopen(file_.get(), name.c_str(), H5P_DEFAULT), {path_, name}, "open"), H5Oclose);
-    if (H5Iget_type(o.get()) != H5I_GROUP) fail(name, "is not a group");
-  }
-
-  std::string str_attr(const std::string &object, const char *name) const {
-    const std::string what = attr_name(object, name);
-    h5::Handle a = open_attr(object, name, H5S_SCALAR, 1);
-    h5::Handle t(h5::check_id(H5Aget_type(a.get()), {path_, object}, "get the type of " + what), H5Tclose);
-    if (H5Tget_class(t.get()) != H5T_STRING || H5Tis_variable_str(t.get()) <= 0)
-      fail(what, "is not a variable-length string");
-    char *s = nullptr;
-    h5::check(H5Aread(a.get(), t.get(), &s), {path_, object}, "read " + what);
-    std::string out = s ? s : "";
-    if (s) H5free_memory(s);
-    return out;
-  }
-
-  /// A numeric attribute of `n` values (n = 1: a scalar), of the class of T (float64 or int64 in
-  /// memory).
-  template <class T> std::vector<T> num_attr(const std::string &object, const char *name, hsize_t n) const {
-    const std::string what = attr_name(object, name);
-    const bool is_float = std::is_floating_point_v<T>;
-    h5::Handle a = open_attr(object, name, n == 1 ? H5S_SCALAR : H5S_SIMPLE, n);
-    h5::Handle t(h5::check_id(H5Aget_type(a.get()), {path_, object}, "get the type of " + what), H5Tclose);
-    if (H5Tget_class(t.get()) != (is_float ? H5T_FLOAT : H5T_INTEGER))
-      fail(what, is_float ? "is not a floating-point number" : "is not an integer");
-    std::vector<T> out(n);
-    h5::check(H5Aread(a.get(), is_float ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64, out.data()), {path_, object},
-              "read " + what);
-    return out;
-  }
-
-  /// A numeric dataset: present, of the class of T (float64 or int64 in memory), of rank
-  /// dims.size() and of the extents in `dims` where they are not `any`.
-  template <class T> Array<T> dataset(const std::string &name, const std::vector<hsize_t> &dims) const {
-    const bool is_float = std::is_floating_point_v<T>;
-    h5::Handle d = open_dataset(name);
-    check_class(d, name, is_float ? H5T_FLOAT : H5T_INTEGER, is_float ? "a floating-point" : "an integer");
-    Array<T> a;
-    a.dims = extents(d, name, dims);
-    hsize_t n = 1;
-    for (hsize_t x : a.dims) n *= x;
-    a.data.resize(n);
-    if (n > 0)
-      h5::check(H5Dread(d.get(), is_float ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                        a.data.data()),
-                {path_, name}, "read dataset");
-    return a;
-  }
-
-  /// A 1-D dataset of `n` variable-length strings.
-  std::vector<std::string> strings(const std::string &name, hsize_t n) const {
-    h5::Handle d = open_dataset(name);
-    const h5::Where w{path_, name};
-    h5::Handle ft(h5::check_id(H5Dget_type(d.get()), w, "get the type of dataset"), H5Tclose);
-    if (H5Tget_class(ft.get()) != H5T_STRING || H5Tis_variable_str(ft.get()) <= 0)
-      fail(name, "is not a dataset of variable-length strings");
-    extents(d, name, {n});
-    std::vector<std::string> out;
-    if (n == 0) return out;
-    h5::Handle mt(h5::check_id(H5Tcopy(H5T_C_S1), w, "create a string type for"), H5Tclose);
-    h5::check(H5Tset_size(mt.get(), H5T_VARIABLE), w, "create a string type for");
-    h5::check(H5Tset_cset(mt.get(), H5Tget_cset(ft.get())), w, "create a string type for");
-    std::vector<char *> text(n, nullptr);
-    h5::check(H5Dread(d.get(), mt.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), w, "read dataset");
-    for (const char *s : text) out.emplace_back(s ? s : "");
-    h5::Handle space(h5::check_id(H5Dget_space(d.get()), w, "get the dataspace of dataset"), H5Sclose);
-#if H5_VERSION_GE(1, 12, 0)
-    h5::check(H5Treclaim(mt.get(), space.get(), H5P_DEFAULT, text.data()), w, "free the strings of dataset");
-#else
-    h5::check(H5Dvlen_reclaim(mt.get(), space.get(), H5P_DEFAULT, text.data()), w, "free the strings of dataset");
-#endif
-    return out;
-  }
-
-private:
-  static std::string attr_name(const std::string &object, const char *name) {
-    return fmt::format("attribute '{}' of {}", name, object);
-  }
-
-  h5::Handle open_attr(const std::string &object, const char *name, H5S_class_t cls, hsize_t n) const {
-    const std::string what = attr_name(object, name);
-    const h5::Where w{path_, object};
-    if (H5Aexists_by_name(file_.get(), object.c_str(), name, H5P_DEFAULT) <= 0) fail(what, "is missing");
-    h5::Handle a(
-        h5::check_id(H5Aopen_by_name(file_.get(), object.c_str(), name, H5P_DEFAULT, H5P_DEFAULT), w, "open " + what),
-        H5Aclose);
-    h5::Handle s(h5::check_id(H5Aget_space(a.get()), w, "get the dataspace of " + what), H5Sclose);
-    const bool ok = H5Sget_simple_extent_type(s.get()) == cls && H5Sget_simple_extent_npoints(s.get()) == hssize_t(n) &&
-                    H5Sget_simple_extent_ndims(s.get()) == (cls == H5S_SCALAR ? 0 : 1);
-    if (!ok) fail(what, n == 1 ? "is not a scalar" : fmt::format("does not hold {} values", n));
-    return a;
-  }
-
-  h5::Handle open_dataset(const std::string &name) const {
-    if (H5Lexists(file_.get(), name.c_str(), H5P_DEFAULT) <= 0) fail(fmt::format("dataset {}", name), "is missing");
-    return h5::Handle(h5::check_id(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), {path_, name}, "open dataset"),
-                      H5Dclose);
-  }
-
-  void check_class(const h5::Handle &d, const std::string &name, H5T_class_t cls, const char *what) const {
-    h5::Handle t(h5::check_id(H5Dget_type(d.get()), {path_, name}, "get the type of dataset"), H5Tclose);
-    if (H5Tget_class(t.get()) != cls) fail(name, fmt::format("is not {} dataset", what));
-  }
-
-  /// The dataset's extents, checked against `expected` (`any` matches every extent).
-  std::vector<hsize_t> extents(const h5::Handle &d, const std::string &name,
-                               const std::vector<hsize_t> &expected) const {
-    const h5::Where w{path_, name};
-    h5::Handle s(h5::check_id(H5Dget_space(d.get()), w, "get the dataspace of dataset"), H5Sclose);
-    const int rank = H5Sget_simple_extent_ndims(s.get());
-    std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
-    if (rank >= 0) h5::check(H5Sget_simple_extent_dims(s.get(), dims.data(), nullptr), w, "get the extents of");
-    bool ok = rank == static_cast<int>(expected.size());
-    for (std::size_t i = 0; ok && i < dims.size(); ++i) ok = expected[i] == any || expected[i] == dims[i];
-    if (!ok) fail(name, fmt::format("has shape {}, expected {}", shape_text(dims), shape_text(expected)));
-    return dims;
-  }
-
-  static std::string shape_text(const std::vector<hsize_t> &dims) {
-    std::string s = "(";
-    for (std::size_t i = 0; i < dims.size(); ++i) {
-      if (i > 0) s.append(", ");
-      if (dims[i] == any)
-        s.append("*");
-      else
-        s.append(fmt::format("{}", dims[i]));
-    }
-    s.append(dims.size() == 1 ? ",)" : ")");
-    return s;
-  }
-
-  std::string path_;
-  h5::Handle file_;
-};
+using h5::any;
+using h5::Reader;
 
 Vec3 vec3(const std::vector<Real> &a, std::size_t row) { return {a[3 * row], a[3 * row + 1], a[3 * row + 2]}; }
 
@@ -198,33 +35,6 @@ void read_box(const Reader &r, Packing &p) {
     if (periodic[a] != 0 && periodic[a] != 1)
       r.fail("attribute 'periodic' of /box", fmt::format("has [{}] = {}, expected 0 or 1", a, periodic[a]));
     p.box.periodic[a] = periodic[a] == 1;
-  }
-}
-
-void read_templates(const Reader &r, Packing &p) {
-  r.require_group("/templates");
-  const auto radius = r.dataset<Real>("/templates/radius", {any});
-  const hsize_t n_t = radius.dims[0];
-  const auto names = r.strings("/templates/name", n_t);
-  const auto offsets = r.dataset<std::int64_t>("/templates/vertex_offsets", {n_t + 1});
-  const auto vertices = r.dataset<Real>("/templates/vertices", {any, 3});
-  const auto n_v = static_cast<std::int64_t>(vertices.dims[0]);
-  if (offsets.data[0] != 0) r.fail("/templates/vertex_offsets[0]", fmt::format("= {}, expected 0", offsets.data[0]));
-  for (hsize_t t = 0; t < n_t; ++t)
-    if (offsets.data[t + 1] < offsets.data[t] || offsets.data[t + 1] > n_v)
-      r.fail(fmt::format("/templates/vertex_offsets[{}]", t + 1),
-             fmt::format("= {} is not within [{}, {}]: the offsets must be monotone and end at the {} vertices",
-                         offsets.data[t + 1], offsets.data[t], n_v, n_v));
-  if (offsets.data[n_t] != n_v)
-    r.fail(fmt::format("/templates/vertex_offsets[{}]", n_t),
-           fmt::format("= {}, but /templates/vertices has {} rows", offsets.data[n_t], n_v));
-  p.templates.resize(n_t);
-  for (hsize_t t = 0; t < n_t; ++t) {
-    PackedTemplate &tp = p.templates[t];
-    tp.name = names[t];
-    tp.radius = radius.data[t];
-    for (auto v = offsets.data[t]; v < offsets.data[t + 1]; ++v)
-      tp.vertices.push_back(vec3(vertices.data, static_cast<std::size_t>(v)));
   }
 }
 
@@ -271,7 +81,7 @@ void read_report(const Reader &r, Packing &p) {
 
 Packing read_packing(const std::string &path) {
   h5::Quiet quiet;
-  const Reader r(path);
+  const Reader r(path, "packing");
   const std::string format = [&] {
     try {
       return r.str_attr("/", "format");
@@ -285,7 +95,7 @@ Packing read_packing(const std::string &path) {
   p.deck = r.str_attr("/", "deck");
   p.material = r.str_attr("/", "material");
   read_box(r, p);
-  read_templates(r, p);
+  p.templates = read_templates(r);
   read_stones(r, p);
   read_report(r, p);
   packing::check(p, path);

@@ -49,8 +49,8 @@ void check_input(const std::string &path, const std::vector<SnapshotShape> &shap
                  const std::vector<SnapshotBody> &bodies, const std::vector<SnapshotWall> &walls) {
   for (std::size_t s = 0; s < shapes.size(); ++s)
     for (const std::vector<int> &f : shapes[s].faces) {
-      POLYDEM_VERIFY(f.size() >= 3, fmt::format("snapshots: '{}': shape {} has a face of {} vertices", path, s,
-                                                f.size()));
+      POLYDEM_VERIFY(f.size() >= 3,
+                     fmt::format("snapshots: '{}': shape {} has a face of {} vertices", path, s, f.size()));
       for (int v : f)
         POLYDEM_VERIFY(v >= 0 && static_cast<std::size_t>(v) < shapes[s].vertices.size(),
                        fmt::format("snapshots: '{}': shape {} has a face with vertex {} of {}", path, s, v,
@@ -213,8 +213,7 @@ struct SnapshotWriter::Impl {
 
 SnapshotWriter::SnapshotWriter(std::string dir, int first_index) : impl_(std::make_unique<Impl>()) {
   impl_->dir = std::move(dir);
-  POLYDEM_VERIFY(first_index >= 0,
-                 fmt::format("snapshots: '{}': first_index {} is negative", impl_->dir, first_index));
+  POLYDEM_VERIFY(first_index >= 0, fmt::format("snapshots: '{}': first_index {} is negative", impl_->dir, first_index));
   const std::filesystem::path folder = std::filesystem::path(impl_->dir) / "snapshots";
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);

@@ -73,22 +73,22 @@ std::string data_item(const Item &item, std::uint64_t rows, const std::string &f
 }
 
 std::string grid_text(const GridSpec &g, const Extent &e, const std::string &file, const std::string &time) {
-  std::string s = fmt::format("      <Grid Name=\"{}\" GridType=\"Uniform\">\n", g.name);
-  s += fmt::format("        <Time Value=\"{}\"/>\n", time);
-  s += fmt::format("        <Topology TopologyType=\"{}\" NumberOfElements=\"{}\" NodesPerElement=\"{}\">\n", g.topology,
-                   e.cells, g.nodes_per_cell);
-  s += data_item(g.connectivity, e.cells, file, g.name, "          ");
-  s += "        </Topology>\n        <Geometry GeometryType=\"XYZ\">\n";
-  s += data_item(g.geometry, e.points, file, g.name, "          ");
-  s += "        </Geometry>\n";
+  std::string s = fmt::format("        <Grid Name=\"{}\" GridType=\"Uniform\">\n", g.name);
+  s += fmt::format("          <Time Value=\"{}\"/>\n", time);
+  s += fmt::format("          <Topology TopologyType=\"{}\" NumberOfElements=\"{}\" NodesPerElement=\"{}\">\n",
+                   g.topology, e.cells, g.nodes_per_cell);
+  s += data_item(g.connectivity, e.cells, file, g.name, "            ");
+  s += "          </Topology>\n          <Geometry GeometryType=\"XYZ\">\n";
+  s += data_item(g.geometry, e.points, file, g.name, "            ");
+  s += "          </Geometry>\n";
   const std::uint64_t rows = std::string_view(g.center) == "Cell" ? e.cells : e.points;
   for (const Item &f : g.fields) {
-    s += fmt::format("        <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"{}\">\n", f.name,
+    s += fmt::format("          <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"{}\">\n", f.name,
                      f.cols == 0 ? "Scalar" : "Vector", g.center);
-    s += data_item(f, rows, file, g.name, "          ");
-    s += "        </Attribute>\n";
+    s += data_item(f, rows, file, g.name, "            ");
+    s += "          </Attribute>\n";
   }
-  return s + "      </Grid>\n";
+  return s + "        </Grid>\n";
 }
 
 } // namespace
@@ -103,14 +103,14 @@ std::string index_text(const std::vector<Entry> &entries) {
                   "    <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const Entry &e : entries) {
     const std::string file = file_name(e.index), time = fmt::format("{:.17g}", e.time);
-    s += fmt::format("     <Grid Name=\"snap_{:06d}\" GridType=\"Collection\" CollectionType=\"Spatial\">\n", e.index);
-    s += fmt::format("      <Time Value=\"{}\"/>\n", time);
-    s += fmt::format("      <Information Name=\"step\" Value=\"{}\"/>\n", e.step);
+    s += fmt::format("      <Grid Name=\"snap_{:06d}\" GridType=\"Collection\" CollectionType=\"Spatial\">\n", e.index);
+    s += fmt::format("        <Time Value=\"{}\"/>\n", time);
+    s += fmt::format("        <Information Name=\"step\" Value=\"{}\"/>\n", e.step);
     for (int g = 0; g < n_grids; ++g) {
       const Extent &x = e.grid[static_cast<std::size_t>(g)];
       if (x.cells > 0) s += grid_text(grid_specs()[static_cast<std::size_t>(g)], x, file, time); // empty: left out
     }
-    s += "     </Grid>\n";
+    s += "      </Grid>\n";
   }
   return s + "    </Grid>\n  </Domain>\n</Xdmf>\n";
 }

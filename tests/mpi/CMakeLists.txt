@@ -3,6 +3,7 @@ polydem_mpi_test(test_comm polydem::parallel)
 polydem_mpi_test(test_final_writer_mpi polydem::io polydem::parallel HDF5::HDF5 MPI::MPI_C)
 polydem_mpi_test(test_world_mpi polydem::sim)
 polydem_mpi_test(test_packing_writer_mpi polydem::io polydem::parallel HDF5::HDF5 MPI::MPI_C)
+polydem_mpi_test(test_checkpoint_mpi polydem::io polydem::parallel)
 
 # `polydem run` on 1-4 ranks (label mpi): the outputs of every rank count and partitioner are the
 # 1-rank run's bit for bit (same_results.py compares final.h5, series.h5 and cycles.csv).
