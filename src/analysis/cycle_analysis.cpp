@@ -68,4 +68,22 @@ std::optional<CycleResult> CycleAnalyzer::add(Real t, Real force, Real u) {
   return done;
 }
 
+std::vector<Real> CycleAnalyzer::state() const {
+  const CycleResult &c = current_;
+  return {Real(have_prev_), prev_t_,     prev_u_,     Real(cycle_), Real(c.cycle), c.t_start,
+          c.t_end,          c.permanent, c.stiffness, c.peak,       c.trough,      Real(c.loading_samples),
+          Real(sums_.n),    sums_.u,     sums_.f,     sums_.uu,     sums_.uf,      u_ref_};
+}
+
+void CycleAnalyzer::restore(const std::vector<Real> &s) {
+  POLYDEM_VERIFY(s.size() == 18, fmt::format("cycle analysis: a state of {} numbers, expected 18", s.size()));
+  have_prev_ = s[0] != 0;
+  prev_t_ = s[1];
+  prev_u_ = s[2];
+  cycle_ = static_cast<int>(s[3]);
+  current_ = {static_cast<int>(s[4]), s[5], s[6], s[7], s[8], s[9], s[10], static_cast<int>(s[11])};
+  sums_ = {static_cast<int>(s[12]), s[13], s[14], s[15], s[16]};
+  u_ref_ = s[17];
+}
+
 } // namespace polydem::analysis

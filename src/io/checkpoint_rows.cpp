@@ -10,7 +10,9 @@ namespace {
 
 using h5::Kind;
 
-Column make(std::string name, Kind kind, hsize_t cols, const char *units) { return {std::move(name), kind, cols, units, {}, {}}; }
+Column make(std::string name, Kind kind, hsize_t cols, const char *units) {
+  return {std::move(name), kind, cols, units, {}, {}};
+}
 
 void put(Column &c, const Vec3 &v) { c.reals.insert(c.reals.end(), {v.x, v.y, v.z}); }
 Vec3 vec3_at(const Column &c, std::size_t i) { return {c.reals[3 * i], c.reals[3 * i + 1], c.reals[3 * i + 2]}; }

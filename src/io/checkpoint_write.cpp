@@ -2,6 +2,7 @@
 // rank 0 after the collective close, the checksum summed over the ranks, then the atomic publish.
 
 #include <algorithm>
+#include <filesystem>
 #include <optional>
 
 #include <fmt/format.h>
@@ -18,8 +19,8 @@ namespace {
 using ckpt::Column;
 
 /// The global row of each of my keys among every rank's keys (sorted); throws on a duplicate.
-template <class Key> std::vector<hsize_t> rows_of(const parallel::Comm &comm, const std::vector<Key> &mine,
-                                                 const char *what) {
+template <class Key>
+std::vector<hsize_t> rows_of(const parallel::Comm &comm, const std::vector<Key> &mine, const char *what) {
   std::vector<Key> all = comm.allgather<Key>(mine);
   std::sort(all.begin(), all.end());
   POLYDEM_VERIFY(std::adjacent_find(all.begin(), all.end()) == all.end(),
@@ -146,6 +147,17 @@ std::string write_checkpoint(const parallel::Comm &comm, const std::string &path
     ok.raise(fmt::format("checkpoint '{}': cannot write it: ", path));
   }
   return checksum;
+}
+
+void copy_published(const std::string &from, const std::string &to) {
+  const std::string tmp = to + ".tmp";
+  try {
+    std::filesystem::copy_file(from, tmp, std::filesystem::copy_options::overwrite_existing);
+    publish(tmp, to);
+  } catch (const std::exception &e) {
+    remove_tmp(tmp);
+    throw Error(fmt::format("cannot copy '{}' to '{}': {}", from, to, e.what()));
+  }
 }
 
 } // namespace polydem::io

@@ -319,6 +319,14 @@ Deck::Deck(const std::string &file, const std::vector<std::string> &overrides)
   }
 }
 
+Deck::Deck(const DeckText &t) : file_(std::make_shared<const std::string>(t.name)) {
+  try {
+    tree_ = std::make_unique<toml::table>(toml::parse(t.text, t.name));
+  } catch (const toml::parse_error &e) {
+    throw Error(fmt::format("{}: {}", location(t.name, e.source()), e.description()));
+  }
+}
+
 Deck::~Deck() = default;
 
 DeckTable Deck::root() { return DeckTable(*tree_, "", file_); }

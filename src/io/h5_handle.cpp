@@ -264,6 +264,29 @@ Appendable::Appendable(const Handle &file, const std::string &path, std::string 
   write_attribute(file, w, "units", std::string(units));
 }
 
+Appendable Appendable::open(const Handle &file, const std::string &path, std::string name, Kind kind,
+                            std::vector<hsize_t> row_dims, hsize_t rows) {
+  Appendable a;
+  a.path_ = path;
+  a.name_ = std::move(name);
+  a.kind_ = kind;
+  a.row_dims_ = std::move(row_dims);
+  const Where w{a.path_, a.name_};
+  a.dset_ = Handle(check_id(H5Dopen2(file.get(), a.name_.c_str(), H5P_DEFAULT), w, "open dataset"), H5Dclose);
+  Handle space(check_id(H5Dget_space(a.dset_.get()), w, "get the dataspace of dataset"), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
+  if (rank > 0) check(H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr), w, "get the extents of");
+  std::vector<hsize_t> expected{rows};
+  expected.insert(expected.end(), a.row_dims_.begin(), a.row_dims_.end());
+  const bool ok = dims.size() == expected.size() && dims[0] >= rows &&
+                  std::equal(dims.begin() + 1, dims.end(), expected.begin() + 1);
+  POLYDEM_VERIFY(
+      ok, fmt::format("io: dataset '{}' in '{}' does not hold {} rows of the expected shape", a.name_, a.path_, rows));
+  check(H5Dset_extent(a.dset_.get(), expected.data()), w, "cut dataset");
+  return a;
+}
+
 void Appendable::write_row(hsize_t row, const void *data) {
   const Where w{path_, name_};
   std::vector<hsize_t> dims{row + 1}, start{row}, count{1};
@@ -294,17 +317,15 @@ void write_strings(const Handle &file, const std::string &path, const std::strin
   const hsize_t n = values.size();
   Handle space(check_id(H5Screate_simple(1, &n, nullptr), w, "create the dataspace of dataset"), H5Sclose);
   Handle dset(
-      check_id(H5Dcreate2(file.get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                   w, "create dataset"),
+      check_id(H5Dcreate2(file.get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), w,
+               "create dataset"),
       H5Dclose);
   std::vector<const char *> text;
   text.reserve(values.size());
   for (const std::string &s : values) text.push_back(s.c_str());
-  if (n > 0)
-    check(H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), w, "write dataset");
+  if (n > 0) check(H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), w, "write dataset");
   write_attribute(file, w, "units", std::string(units));
   dset.close(w);
 }
-
 
 } // namespace polydem::io::h5

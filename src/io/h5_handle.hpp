@@ -123,6 +123,10 @@ public:
   Appendable() = default;
   Appendable(const Handle &file, const std::string &path, std::string name, Kind kind, std::vector<hsize_t> row_dims,
              const char *units);
+  /// Opens the existing dataset `name` (created as above with these row dims) and cuts it to its
+  /// first `rows` rows; throws naming it when it has fewer or other row dims.
+  static Appendable open(const Handle &file, const std::string &path, std::string name, Kind kind,
+                         std::vector<hsize_t> row_dims, hsize_t rows);
   /// Extends the dataset to `row + 1` rows and writes row `row` from `data` (native, row-major).
   void write_row(hsize_t row, const void *data);
   void close() { dset_.close({path_, name_}); }

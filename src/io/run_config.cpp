@@ -49,9 +49,9 @@ namespace {
 
 using detail::NameList;
 
-const std::vector<std::string> kTopLevel = {"materials", "pairs",   "shapes", "particles", "generate", "walls",
-                                            "domain",    "physics", "time",   "contact",   "output",   "ballast",
-                                            "packing",   "sleeper", "load",   "parallel"};
+const std::vector<std::string> kTopLevel = {"materials", "pairs",   "shapes", "particles", "generate",  "walls",
+                                            "domain",    "physics", "time",   "contact",   "output",    "ballast",
+                                            "packing",   "sleeper", "load",   "parallel",  "checkpoint"};
 
 laws::Material read_material(DeckTable t, const std::string &name) {
   laws::Material m;
@@ -211,8 +211,20 @@ OutputSpec read_output(DeckTable &root, std::int64_t total) {
   }
   o.probes = read_probes(t, total);
   o.thermo_seconds = t.real_or("thermo_seconds", o.thermo_seconds, positive("s"));
+  o.snapshot_every = t.real_or("snapshot_every", o.snapshot_every, non_negative("s"));
   t.finish();
   return o;
+}
+
+CheckpointSpec read_checkpoint_spec(DeckTable &root) {
+  CheckpointSpec c;
+  if (!root.has("checkpoint")) return c;
+  DeckTable t = root.table("checkpoint");
+  c.every_time = t.real_or("every_time", c.every_time, non_negative("s"));
+  c.every_minutes = t.real_or("every_minutes", c.every_minutes, non_negative("min"));
+  c.keep = static_cast<int>(t.integer_or("keep", c.keep, 1, 1000));
+  t.finish();
+  return c;
 }
 
 NameList names_of(std::string_view what, const auto &items) {
@@ -232,8 +244,9 @@ std::int64_t particle_count(DeckTable &root, const RunConfig &c) {
 
 } // namespace
 
-RunConfig read_run_config(const std::string &file, const std::vector<std::string> &overrides) {
-  Deck deck(file, overrides);
+namespace {
+
+RunConfig read_deck(Deck &deck, const std::string &file) {
   DeckTable root = deck.root();
   root.allow_only(kTopLevel);
   RunConfig c;
@@ -255,8 +268,21 @@ RunConfig read_run_config(const std::string &file, const std::vector<std::string
   c.contact = read_contact(root);
   c.parallel = read_parallel(root);
   c.output = read_output(root, total);
+  c.checkpoint = read_checkpoint_spec(root);
   root.finish();
   return c;
+}
+
+} // namespace
+
+RunConfig read_run_config(const std::string &file, const std::vector<std::string> &overrides) {
+  Deck deck(file, overrides);
+  return read_deck(deck, file);
+}
+
+RunConfig read_run_config_text(const std::string &name, const std::string &text) {
+  Deck deck(DeckText{name, text});
+  return read_deck(deck, name);
 }
 
 } // namespace polydem::io

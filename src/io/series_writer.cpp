@@ -46,6 +46,7 @@ struct SeriesWriter::Impl {
   h5::Appendable cycle, t_start, t_end, stiffness, permanent, peak, trough;
   std::int64_t rows = 0, cycle_rows = 0;
   bool open = true;
+  bool reopened = false; ///< continuing an existing file (its datasets opened, cut to rows / cycle_rows)
   std::vector<Real> buf;
 
   /// The datasets append() writes.
@@ -64,6 +65,13 @@ struct SeriesWriter::Impl {
   void create_row_datasets();
   void create_sleeper(const SleeperInfo &info);
   void create_cycles();
+  /// A row dataset (or, with `cycles`, a /cycles dataset): created, or opened when reopened.
+  h5::Appendable dataset(const char *name, h5::Kind kind, std::vector<hsize_t> row_dims, const char *units,
+                         bool cycles = false) {
+    if (!reopened) return h5::Appendable(file, path, name, kind, std::move(row_dims), units);
+    return h5::Appendable::open(file, path, name, kind, std::move(row_dims),
+                                static_cast<hsize_t>(cycles ? cycle_rows : rows));
+  }
 };
 
 void SeriesWriter::Impl::check_record(const SeriesRecord &r) const {
@@ -84,63 +92,67 @@ void SeriesWriter::Impl::check_record(const SeriesRecord &r) const {
 
 void SeriesWriter::Impl::create_row_datasets() {
   using h5::Kind;
-  step = h5::Appendable(file, path, "/step", Kind::Int64, {}, "1");
-  time = h5::Appendable(file, path, "/time", Kind::Float64, {}, "s");
-  n_contacts = h5::Appendable(file, path, "/n_contacts", Kind::Int64, {}, "1");
-  ke_trans = h5::Appendable(file, path, "/ke_trans", Kind::Float64, {}, "J");
-  ke_rot = h5::Appendable(file, path, "/ke_rot", Kind::Float64, {}, "J");
-  max_overlap = h5::Appendable(file, path, "/max_overlap", Kind::Float64, {}, "m");
+  step = dataset("/step", Kind::Int64, {}, "1");
+  time = dataset("/time", Kind::Float64, {}, "s");
+  n_contacts = dataset("/n_contacts", Kind::Int64, {}, "1");
+  ke_trans = dataset("/ke_trans", Kind::Float64, {}, "J");
+  ke_rot = dataset("/ke_rot", Kind::Float64, {}, "J");
+  max_overlap = dataset("/max_overlap", Kind::Float64, {}, "m");
 
   const hsize_t p = gids.size();
-  h5::create_group(file, path, "/probes");
-  h5::write_array(file, path, "/probes/gid", Kind::Int64, {p}, gids.data(), "1");
+  if (!reopened) {
+    h5::create_group(file, path, "/probes");
+    h5::write_array(file, path, "/probes/gid", Kind::Int64, {p}, gids.data(), "1");
+    h5::create_group(file, path, "/contacts");
+  }
   if (p > 0) {
-    position = h5::Appendable(file, path, "/probes/position", Kind::Float64, {p, 3}, "m");
-    quaternion = h5::Appendable(file, path, "/probes/quaternion", Kind::Float64, {p, 4}, "1");
-    velocity = h5::Appendable(file, path, "/probes/velocity", Kind::Float64, {p, 3}, "m/s");
-    angular_velocity = h5::Appendable(file, path, "/probes/angular_velocity", Kind::Float64, {p, 3}, "rad/s");
-    force = h5::Appendable(file, path, "/probes/force", Kind::Float64, {p, 3}, "N");
-    torque = h5::Appendable(file, path, "/probes/torque", Kind::Float64, {p, 3}, "N*m");
+    position = dataset("/probes/position", Kind::Float64, {p, 3}, "m");
+    quaternion = dataset("/probes/quaternion", Kind::Float64, {p, 4}, "1");
+    velocity = dataset("/probes/velocity", Kind::Float64, {p, 3}, "m/s");
+    angular_velocity = dataset("/probes/angular_velocity", Kind::Float64, {p, 3}, "rad/s");
+    force = dataset("/probes/force", Kind::Float64, {p, 3}, "N");
+    torque = dataset("/probes/torque", Kind::Float64, {p, 3}, "N*m");
   }
 
-  h5::create_group(file, path, "/contacts");
-  vertex_edge = h5::Appendable(file, path, "/contacts/vertex_edge", Kind::Int64, {}, "1");
-  edge_edge = h5::Appendable(file, path, "/contacts/edge_edge", Kind::Int64, {}, "1");
-  vertex_face = h5::Appendable(file, path, "/contacts/vertex_face", Kind::Int64, {}, "1");
-  face_face = h5::Appendable(file, path, "/contacts/face_face", Kind::Int64, {}, "1");
-  coordination = h5::Appendable(file, path, "/contacts/coordination", Kind::Float64, {}, "1");
+  vertex_edge = dataset("/contacts/vertex_edge", Kind::Int64, {}, "1");
+  edge_edge = dataset("/contacts/edge_edge", Kind::Int64, {}, "1");
+  vertex_face = dataset("/contacts/vertex_face", Kind::Int64, {}, "1");
+  face_face = dataset("/contacts/face_face", Kind::Int64, {}, "1");
+  coordination = dataset("/contacts/coordination", Kind::Float64, {}, "1");
 }
 
 void SeriesWriter::Impl::create_sleeper(const SleeperInfo &info) {
   using h5::Kind;
   const h5::Where g{path, "/sleeper"};
-  h5::create_group(file, path, "/sleeper");
-  h5::write_attribute(file, g, "frequency", info.frequency);
-  h5::write_attribute(file, g, "load_min", info.load_min);
-  h5::write_attribute(file, g, "load_max", info.load_max);
-  h5::write_attribute(file, g, "cyclic_start", info.cyclic_start);
-  h5::write_attribute(file, g, "mass", info.mass);
-  load = h5::Appendable(file, path, "/sleeper/load", Kind::Float64, {}, "N");
-  z = h5::Appendable(file, path, "/sleeper/z", Kind::Float64, {}, "m");
-  sleeper_velocity = h5::Appendable(file, path, "/sleeper/velocity", Kind::Float64, {}, "m/s");
-  bed_force = h5::Appendable(file, path, "/sleeper/bed_force", Kind::Float64, {}, "N");
-  settlement = h5::Appendable(file, path, "/sleeper/settlement", Kind::Float64, {}, "mm");
+  if (!reopened) {
+    h5::create_group(file, path, "/sleeper");
+    h5::write_attribute(file, g, "frequency", info.frequency);
+    h5::write_attribute(file, g, "load_min", info.load_min);
+    h5::write_attribute(file, g, "load_max", info.load_max);
+    h5::write_attribute(file, g, "cyclic_start", info.cyclic_start);
+    h5::write_attribute(file, g, "mass", info.mass);
+  }
+  load = dataset("/sleeper/load", Kind::Float64, {}, "N");
+  z = dataset("/sleeper/z", Kind::Float64, {}, "m");
+  sleeper_velocity = dataset("/sleeper/velocity", Kind::Float64, {}, "m/s");
+  bed_force = dataset("/sleeper/bed_force", Kind::Float64, {}, "N");
+  settlement = dataset("/sleeper/settlement", Kind::Float64, {}, "mm");
 }
 
 void SeriesWriter::Impl::create_cycles() {
   using h5::Kind;
-  h5::create_group(file, path, "/cycles");
-  cycle = h5::Appendable(file, path, "/cycles/cycle", Kind::Int64, {}, "1");
-  t_start = h5::Appendable(file, path, "/cycles/t_start", Kind::Float64, {}, "s");
-  t_end = h5::Appendable(file, path, "/cycles/t_end", Kind::Float64, {}, "s");
-  stiffness = h5::Appendable(file, path, "/cycles/stiffness", Kind::Float64, {}, "kN/mm");
-  permanent = h5::Appendable(file, path, "/cycles/permanent", Kind::Float64, {}, "mm");
-  peak = h5::Appendable(file, path, "/cycles/peak", Kind::Float64, {}, "mm");
-  trough = h5::Appendable(file, path, "/cycles/trough", Kind::Float64, {}, "mm");
+  if (!reopened) h5::create_group(file, path, "/cycles");
+  cycle = dataset("/cycles/cycle", Kind::Int64, {}, "1", true);
+  t_start = dataset("/cycles/t_start", Kind::Float64, {}, "s", true);
+  t_end = dataset("/cycles/t_end", Kind::Float64, {}, "s", true);
+  stiffness = dataset("/cycles/stiffness", Kind::Float64, {}, "kN/mm", true);
+  permanent = dataset("/cycles/permanent", Kind::Float64, {}, "mm", true);
+  peak = dataset("/cycles/peak", Kind::Float64, {}, "mm", true);
+  trough = dataset("/cycles/trough", Kind::Float64, {}, "mm", true);
 }
 
 SeriesWriter::SeriesWriter(const std::string &path, std::vector<Gid> probes, const std::string &deck_text,
-                           std::optional<SleeperInfo> sleeper)
+                           std::optional<SleeperInfo> sleeper, std::optional<Continue> from)
     : impl_(std::make_unique<Impl>()) {
   Impl &m = *impl_;
   m.path = path;
@@ -150,11 +162,21 @@ SeriesWriter::SeriesWriter(const std::string &path, std::vector<Gid> probes, con
   std::sort(sorted.begin(), sorted.end());
   const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
   POLYDEM_VERIFY(dup == sorted.end(), fmt::format("series '{}': probe gid {} is listed twice", path, *dup));
-
   h5::Quiet quiet;
-  m.file = h5::create_file(path);
-  h5::write_attribute(m.file, {path, "/"}, "format", std::string(format_tag));
-  h5::write_attribute(m.file, {path, "/"}, "deck", deck_text);
+  if (from) {
+    m.reopened = true;
+    m.rows = from->rows;
+    m.cycle_rows = from->cycles;
+    try {
+      m.file = h5::open_file(path);
+    } catch (const Error &e) {
+      throw Error(fmt::format("series '{}': cannot continue it: {}", path, e.what()));
+    }
+  } else {
+    m.file = h5::create_file(path);
+    h5::write_attribute(m.file, {path, "/"}, "format", std::string(format_tag));
+    h5::write_attribute(m.file, {path, "/"}, "deck", deck_text);
+  }
   m.create_row_datasets();
   if (sleeper) m.create_sleeper(*sleeper);
   m.create_cycles();

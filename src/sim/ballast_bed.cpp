@@ -50,7 +50,8 @@ std::unique_ptr<World> bed_world(const io::RunConfig &cfg, const std::vector<geo
   return w;
 }
 
-TimeStepReport finish_bed(World &w, const io::RunConfig &cfg, const BedPhysics &physics, const parallel::Comm &comm) {
+TimeStepReport finish_bed(World &w, const io::RunConfig &cfg, const BedPhysics &physics, const parallel::Comm &comm,
+                          const DynamicState *resume) {
   TimeStepReport ts = critical_time_step(w);
   const Real fraction = physics.dt_fraction > 0 ? physics.dt_fraction : cfg.time.dt_fraction;
   ts.dt = physics.dt_fraction > 0 || cfg.time.dt <= 0 ? fraction * ts.critical : cfg.time.dt;
@@ -66,7 +67,10 @@ TimeStepReport finish_bed(World &w, const io::RunConfig &cfg, const BedPhysics &
   o.comm = comm;
   o.domain = domain_options(cfg.parallel);
   w.set_options(o);
-  w.start();
+  if (resume)
+    w.restart(*resume);
+  else
+    w.start();
   return ts;
 }
 

@@ -29,9 +29,9 @@ struct BedPhysics {
 std::unique_ptr<World> bed_world(const io::RunConfig &cfg, const std::vector<geometry::ShapeTemplate> &templates,
                                  const std::vector<io::PackedStone> &stones, const BedPhysics &physics);
 
-/// The time step, skin and options of a bed World; starts it.
+/// The time step, skin and options of a bed World; starts it (restarts it from `resume`).
 TimeStepReport finish_bed(World &w, const io::RunConfig &cfg, const BedPhysics &physics,
-                          const parallel::Comm &comm = {});
+                          const parallel::Comm &comm = {}, const DynamicState *resume = nullptr);
 
 /// Highest point of body p (m): its core's highest vertex + its dilation radius.
 Real top_of(const World &w, const particles::Particle &p);

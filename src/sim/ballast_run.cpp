@@ -9,8 +9,10 @@
 
 #include <fmt/format.h>
 
+#include "agreed.hpp"
 #include "ballast_bed.hpp"
 #include "ballast_internal.hpp"
+#include "drivers.hpp"
 #include "polydem/analysis/cycle_analysis.hpp"
 #include "polydem/core/mat3.hpp"
 #include "polydem/geometry/factories.hpp"
@@ -126,6 +128,11 @@ std::optional<io::Packing> pack_logged(const io::RunConfig &cfg, detail::PackPla
 } // namespace
 
 int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &console) {
+  return detail::run_ballast_bed(opt, cfg, nullptr, console);
+}
+
+int detail::run_ballast_bed(const RunOptions &opt, const io::RunConfig &cfg, const Resume *resume,
+                            std::ostream &console) {
   if (!(cfg.sleeper && cfg.load))
     throw CollectiveError(fmt::format("{}: `polydem run` loads a bed: it needs [sleeper] and [load] (`polydem pack` "
                                       "packs a deck without them)",
@@ -134,15 +141,15 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
   // Every input is checked before anything is written: the packing to read, or the plan of one.
   io::Packing packing;
   std::optional<detail::PackPlan> plan;
-  if (!opt.packing.empty()) {
+  std::string packing_path = resume ? (detail::checkpoint_dir(resume->out) / "packing.h5").string() : opt.packing;
+  if (!packing_path.empty()) {
     collectively([&] {
-      packing = io::read_packing(opt.packing);
-      check_packing(cfg, packing, opt.packing);
+      packing = io::read_packing(packing_path);
+      check_packing(cfg, packing, packing_path);
     });
   } else {
     plan = collectively([&] { return detail::plan_packing(cfg, opt.comm); });
   }
-  std::string packing_path = opt.packing;
   // The bed and the sleeper, started on every rank (collective); from a given packing this comes
   // before anything is written, so a bad set-up (too many ranks, say) leaves no files.
   Setup setup;
@@ -158,11 +165,13 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
         throw CollectiveError(fmt::format("{}: output.probes: gid {} is not in the bed: the packing {} holds {} "
                                           "stones (gids 0 to {}) and the sleeper is gid {}",
                                           cfg.file, g, packing_path, packing.stones.size(), sleeper - 1, sleeper));
-    setup.time_step = collectively([&] { return detail::finish_bed(bed, cfg, {}, opt.comm); });
+    setup.time_step =
+        collectively([&] { return detail::finish_bed(bed, cfg, {}, opt.comm, resume ? &resume->state : nullptr); });
+    if (resume) detail::check_resumed(bed, resume->checkpoint);
   };
   if (!plan) start_bed();
-  const std::filesystem::path dir = detail::make_output_dir(opt);
-  RunLog log(console, (dir / "log.txt").string(), opt.comm.root());
+  const std::filesystem::path dir = resume ? resume->out : detail::make_output_dir(opt);
+  RunLog log(console, (dir / "log.txt").string(), opt.comm.root(), resume != nullptr);
   if (plan) {
     log.line(fmt::format("{} — no --packing given: packing {} first", opt.version, cfg.file));
     std::optional<io::Packing> maybe = pack_logged(cfg, std::move(*plan), log);
@@ -183,7 +192,8 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
   World &w = *setup.world;
   const Real t0 = load.ramp + load.settle;
   const Real end = t0 + (load.cycles > 0 ? Real(load.cycles) / load.frequency : load.duration);
-  setup.steps = static_cast<std::int64_t>(std::ceil(end / setup.time_step.dt - 1e-9));
+  setup.steps = detail::end_step(opt, resume, setup.time_step.dt,
+                                 static_cast<std::int64_t>(std::ceil(end / setup.time_step.dt - 1e-9)));
   for (const geometry::ShapeTemplate &t : templates) setup.shape_names.push_back(t.name);
   setup.shape_names.push_back("sleeper");
   for (const laws::Material &m : cfg.materials) setup.material_names.push_back(m.name);
@@ -194,19 +204,37 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
   log.line(fmt::format("load       ramp 0 -> {:g} kN in {:g} s, settle {:g} s, then {:g}-{:g} kN at {:g} Hz until "
                        "t = {:g} s",
                        load.min / 1e3, load.ramp, load.settle, load.min / 1e3, load.max / 1e3, load.frequency, end));
+  if (resume) {
+    detail::log_resume(log, *resume, setup.steps);
+    detail::agreed(opt.comm, [&] { detail::restore_outputs(*resume); });
+  }
+  const io::Checkpoint *from = resume ? &resume->checkpoint : nullptr;
 
   const Real mass = w.body(sleeper).body.mass;
   // Rank 0 writes the files; every rank runs the analysis (its inputs are the same everywhere).
-  std::optional<io::SeriesWriter> series;
+  std::optional<io::SeriesWriter> series =
+      detail::open_series(w, cfg, dir, io::SleeperInfo{load.frequency, load.min, load.max, t0, mass}, from);
   std::optional<io::CyclesCsv> csv;
-  if (opt.comm.root()) {
-    series.emplace((dir / "series.h5").string(), cfg.output.probes, cfg.resolved,
-                   io::SleeperInfo{load.frequency, load.min, load.max, t0, mass});
-    csv.emplace((dir / "cycles.csv").string());
-  }
+  if (opt.comm.root())
+    csv.emplace((dir / "cycles.csv").string(),
+                from ? std::optional<std::int64_t>(from->scalar("series.cycles")) : std::nullopt);
   analysis::CycleAnalyzer cycles(t0, load.frequency, load.min, load.max);
   bool have_ref = false;
   Real z_ref = 0;
+  if (from) {
+    have_ref = from->scalar("analysis.have_ref") != 0;
+    z_ref = from->scalar("analysis.z_ref");
+    std::vector<Real> st;
+    for (std::size_t k = 0; k < cycles.state().size(); ++k) st.push_back(from->scalar(fmt::format("analysis.{}", k)));
+    cycles.restore(st);
+  }
+  const auto driver_state = [&] {
+    detail::Scalars s{{"analysis.have_ref", have_ref ? 1 : 0}, {"analysis.z_ref", z_ref}};
+    const std::vector<Real> st = cycles.state();
+    for (std::size_t k = 0; k < st.size(); ++k) s.emplace_back(fmt::format("analysis.{}", k), st[k]);
+    return s;
+  };
+  detail::Checkpointer checkpoints(cfg, opt, dir, "ballast", packing_path);
   const auto row = [&] {
     io::SeriesRecord r = detail::record_of(w, cfg.output.probes);
     const World::BodyState s = w.body(sleeper);
@@ -238,7 +266,10 @@ int run_ballast(const RunOptions &opt, const io::RunConfig &cfg, std::ostream &c
                               analyse,
                               true,
                               fmt::format("the series and cycles.csv written so far are kept in {}", dir.string()),
-                              fmt::format("results in {}/ (series.h5, cycles.csv, final.h5, log.txt)", dir.string())};
+                              fmt::format("results in {}/ (series.h5, cycles.csv, final.h5, log.txt)", dir.string()),
+                              checkpoints,
+                              driver_state,
+                              from};
   return detail::run_steps(w, setup.steps, dir, loop);
 }
 

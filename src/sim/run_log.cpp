@@ -8,9 +8,10 @@
 
 namespace polydem::sim {
 
-RunLog::RunLog(std::ostream &console, const std::string &path, bool active) : console_(console), active_(active) {
+RunLog::RunLog(std::ostream &console, const std::string &path, bool active, bool append)
+    : console_(console), active_(active) {
   if (!active_) return;
-  file_.open(path);
+  file_.open(path, append ? std::ios::app : std::ios::trunc);
   POLYDEM_VERIFY(file_.good(), fmt::format("cannot write the log file {}", path));
 }
 

@@ -11,7 +11,8 @@ namespace polydem::sim {
 class RunLog {
 public:
   /// An inactive log (the ranks other than 0 of a parallel run) writes nothing.
-  RunLog(std::ostream &console, const std::string &path, bool active = true);
+  /// With `append` (a restarted run) the lines go after the log's earlier ones.
+  RunLog(std::ostream &console, const std::string &path, bool active = true, bool append = false);
   void line(const std::string &s);
   void console_only(const std::string &s);
 

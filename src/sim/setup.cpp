@@ -62,7 +62,7 @@ DomainOptions domain_options(const io::ParallelSpec &p) {
   return {domain::partitioner_from_string(p.partitioner), p.rebalance_threshold, p.rebalance_every};
 }
 
-Setup build_setup(const io::RunConfig &cfg, const parallel::Comm &comm) {
+Setup build_setup(const io::RunConfig &cfg, const parallel::Comm &comm, const DynamicState *resume) {
   Setup out;
   out.world = std::make_unique<World>();
   World &w = *out.world;
@@ -96,7 +96,10 @@ Setup build_setup(const io::RunConfig &cfg, const parallel::Comm &comm) {
   o.domain = domain_options(cfg.parallel);
   w.set_options(o);
   detail::check_placement(w, where, o.box);
-  w.start();
+  if (resume)
+    w.restart(*resume);
+  else
+    w.start();
   return out;
 }
 

@@ -1,4 +1,5 @@
-// The World's dynamic state out (local_state) and back in (restart): what a checkpoint holds.
+// The World's dynamic state out (local_state) and back in (restart): what a checkpoint holds; and
+// the contacts per body (for snapshots).
 // A restart puts every body at its position of the last neighbour-list build, rebuilds from
 // there (the same cells, ghosts, pair and wall lists as the original run's build: wrapping is a
 // no-op on positions wrapped then), then moves the bodies to their current state and refreshes
@@ -85,6 +86,32 @@ void World::restart(const DynamicState &state) {
   }
   history_.insert(mine);
   check_state_everywhere();
+}
+
+std::vector<std::pair<Gid, int>> World::contacts_per_body() const {
+  struct Count {
+    Gid gid;
+    int n;
+  };
+  std::vector<Count> mine;
+  for (size_t p = 0; p < pairs_.size() && p < pair_results_.size(); ++p) {
+    const int n = pair_results_[p].contacts;
+    if (n <= 0) continue;
+    mine.push_back({store_.gid[pairs_[p].a], n});
+    mine.push_back({store_.gid[pairs_[p].b], n});
+  }
+  for (size_t k = 0; k < wall_candidates_.size() && k < wall_results_.size(); ++k)
+    if (wall_results_[k].contacts > 0) mine.push_back({store_.gid[wall_candidates_[k][0]], wall_results_[k].contacts});
+  std::vector<Count> all = opt_.comm.allgather<Count>(mine);
+  std::sort(all.begin(), all.end(), [](const Count &a, const Count &b) { return a.gid < b.gid; });
+  std::vector<std::pair<Gid, int>> out;
+  for (const Count &c : all) {
+    if (!out.empty() && out.back().first == c.gid)
+      out.back().second += c.n;
+    else
+      out.emplace_back(c.gid, c.n);
+  }
+  return out;
 }
 
 } // namespace polydem::sim

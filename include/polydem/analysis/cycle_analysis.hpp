@@ -36,6 +36,10 @@ public:
 
   /// One sample, in increasing time; returns the cycle it completed, if any.
   std::optional<CycleResult> add(Real t, Real force, Real displacement);
+  /// The accumulated state as numbers (a checkpoint's), and back into an analyzer constructed
+  /// with the same arguments (throws polydem::Error on a state of the wrong length).
+  std::vector<Real> state() const;
+  void restore(const std::vector<Real> &s);
 
 private:
   struct Sums {

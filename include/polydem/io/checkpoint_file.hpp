@@ -74,4 +74,7 @@ std::string write_checkpoint(const parallel::Comm &comm, const std::string &path
 /// truncated file), a missing or malformed object, or a checksum that does not match.
 Checkpoint read_checkpoint(const std::string &path);
 
+/// Copies the file `from` to `to` atomically (to.tmp, synced, renamed); throws naming both.
+void copy_published(const std::string &from, const std::string &to);
+
 } // namespace polydem::io

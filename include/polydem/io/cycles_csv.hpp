@@ -6,8 +6,10 @@
 // ({:.17g}, so they read back exactly; NaN is written "nan"). Every line is flushed as written,
 // so a killed run keeps every cycle appended.
 
+#include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "polydem/io/cycle_row.hpp"
@@ -18,7 +20,9 @@ class CyclesCsv {
 public:
   /// Creates (truncates) `path` and writes the header. Throws polydem::Error naming the path
   /// when it cannot be created or written.
-  explicit CyclesCsv(const std::string &path);
+  /// With `keep`, continues the existing file instead: its header and first `keep` rows stay
+  /// (the rest is cut off) and the next appends follow them; throws naming it when it holds fewer.
+  explicit CyclesCsv(const std::string &path, std::optional<std::int64_t> keep = std::nullopt);
   /// Writes one line and flushes it. Throws polydem::Error naming the path on a failed write.
   void append(const CycleRow &c);
   const std::string &path() const { return path_; }

@@ -88,9 +88,15 @@ private:
   mutable std::set<std::string, std::less<>> known_; ///< keys asked about (the valid ones)
 };
 
+/// Deck text that is not in a file (a checkpoint's resolved deck): `name` stands for the file.
+struct DeckText {
+  std::string name, text;
+};
+
 /// A parsed deck: owns the TOML tree, gives its root table.
 class Deck {
 public:
+  explicit Deck(const DeckText &t);
   /// Parses the file; a syntax error names file:line:column. Applies the overrides
   /// ("dotted.key=toml-value"), each of which must name an existing key.
   Deck(const std::string &file, const std::vector<std::string> &overrides = {});

@@ -114,6 +114,15 @@ struct OutputSpec {
   Real every_time = 0;          ///< series cadence in simulated seconds
   std::vector<Gid> probes;      ///< gids whose state the series records
   Real thermo_seconds = 2;      ///< wall-clock seconds between thermo lines
+  Real snapshot_every = 0;      ///< ParaView snapshots every this many simulated seconds (0: none)
+};
+
+/// [checkpoint]: when a run writes DIR/checkpoints/ckpt_<step>.h5 (also at the end and on
+/// SIGTERM / SIGUSR1 / --walltime; docs/output.md "Checkpoints").
+struct CheckpointSpec {
+  Real every_time = 0;     ///< simulated seconds between checkpoints (0: not by simulated time)
+  Real every_minutes = 30; ///< wall-clock minutes between checkpoints (0: not by the clock)
+  int keep = 3;            ///< the newest this many are kept
 };
 
 /// [ballast]: graded Voronoi stones (docs/ballast.md). The gradation is a shipped table named by
@@ -181,6 +190,7 @@ struct RunConfig {
   ContactSpec contact;
   ParallelSpec parallel;
   OutputSpec output;
+  CheckpointSpec checkpoint;
   // A ballast deck (docs/ballast.md): stones from [ballast], packed by [packing], loaded by
   // [sleeper] and [load]. It has no [[particles]] or [[generate]]; its [time] has no end/steps
   // when [load] gives the duration.
@@ -192,5 +202,7 @@ struct RunConfig {
 
 /// Reads a deck; throws polydem::Error naming file:line:col, the key and what was expected.
 RunConfig read_run_config(const std::string &file, const std::vector<std::string> &overrides = {});
+/// The same from deck text (a checkpoint's resolved deck); `name` stands for the file in messages.
+RunConfig read_run_config_text(const std::string &name, const std::string &text);
 
 } // namespace polydem::io

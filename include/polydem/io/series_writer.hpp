@@ -78,8 +78,16 @@ public:
   /// Creates (truncates) `path`, writing the probe gids (distinct) and `deck_text`; with
   /// `sleeper`, also the /sleeper group and its attributes. Throws polydem::Error naming the
   /// path when the file cannot be created.
+  /// Where a restarted run continues an existing series file: its first `rows` rows and
+  /// `cycles` cycle rows are kept (the rest cut off), the next appends follow them.
+  struct Continue {
+    std::int64_t rows = 0, cycles = 0;
+  };
+  /// With `from`, continues the existing file at `path` instead (written by a writer constructed
+  /// with the same probes and sleeper; deck_text is then not written again). Throws naming the
+  /// path when it cannot be opened or holds fewer rows.
   SeriesWriter(const std::string &path, std::vector<Gid> probes, const std::string &deck_text,
-               std::optional<SleeperInfo> sleeper = std::nullopt);
+               std::optional<SleeperInfo> sleeper = std::nullopt, std::optional<Continue> from = std::nullopt);
   /// Appends one row to every row dataset and flushes. Throws polydem::Error, before writing
   /// anything, when r.probes do not hold exactly the writer's gids in its order, or when
   /// r.sleeper is set and the writer has no sleeper or the other way round.

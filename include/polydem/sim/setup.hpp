@@ -36,7 +36,8 @@ struct Setup {
 
 /// Builds and starts the World (start() computes the first forces) on the ranks of `comm`
 /// (every rank builds the same set-up; start() keeps each rank's share).
-Setup build_setup(const io::RunConfig &cfg, const parallel::Comm &comm = {});
+/// With `resume`, restarts the World from that state instead of starting it.
+Setup build_setup(const io::RunConfig &cfg, const parallel::Comm &comm = {}, const DynamicState *resume = nullptr);
 
 /// The deck's [parallel] table as the World's domain options (throws naming a bad partitioner).
 DomainOptions domain_options(const io::ParallelSpec &p);

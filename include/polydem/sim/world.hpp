@@ -225,6 +225,9 @@ public:
   /// The prescribed load on owned particle i at the last evaluation (N; 0 without one).
   Vec3 load_on(int i) const;
   ContactCensus census() const; ///< (collective)
+  /// Force-bearing contacts on each body in the last force evaluation, as (gid, count) sorted by
+  /// gid, bodies without contacts left out (collective).
+  std::vector<std::pair<Gid, int>> contacts_per_body() const;
 
 private:
   struct Shape;
