@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_command.hpp"
+#include "info_command.hpp"
 #include "polydem/core/error.hpp"
 #include "polydem/parallel/comm.hpp"
 #include "run_command.hpp"
@@ -46,6 +47,7 @@ int main(int argc, char **argv) {
   polydem::app::add_voronoi_command(app);
   polydem::app::add_bench_command(app);
   polydem::app::add_run_command(app);
+  polydem::app::add_info_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError &e) {

@@ -193,7 +193,9 @@ Resume find_resume(const RunOptions &opt, std::vector<std::string> &rejected) {
       r.path = p.string();
       break;
     } catch (const Error &e) {
-      rejected.push_back(e.what());
+      const std::string head = fmt::format("checkpoint '{}'", p.string());
+      const std::string what = e.what();
+      rejected.push_back(what.rfind(head, 0) == 0 ? what : fmt::format("{}: {}", head, what));
     }
   }
   if (r.path.empty()) {

@@ -92,7 +92,7 @@ int run_steps(World &w, std::int64_t end_step, const std::filesystem::path &dir,
   if (!loop.resumed && (cadence.due(w) || loop.first_row_always)) write_series();
   if (!loop.resumed) snapshots.maybe(w);
   print_thermo_header(log);
-  print_thermo(log, w, first_step, end_step, wall.elapsed());
+  if (!loop.resumed) print_thermo(log, w, first_step, end_step, wall.elapsed()); // (resumed: no forces yet)
   while (w.steps() < end_step) {
     try {
       w.step();

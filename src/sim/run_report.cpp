@@ -61,8 +61,7 @@ void print_thermo_header(RunLog &log) {
                        "ETA", "contacts", "KE_t (J)", "KE_r (J)", "max d/r"));
 }
 
-void print_thermo(RunLog &log, const World &w, std::int64_t first_step, std::int64_t total_steps,
-                  double wall_seconds) {
+void print_thermo(RunLog &log, const World &w, std::int64_t first_step, std::int64_t total_steps, double wall_seconds) {
   const double rate = wall_seconds > 0 ? static_cast<double>(w.steps() - first_step) / wall_seconds : 0;
   const double eta = rate > 0 ? static_cast<double>(total_steps - w.steps()) / rate : 0;
   log.line(fmt::format("{:>10} {:>12.6g} {:>5.1f}% {:>9.0f} {:>9} {:>8} {:>11.4e} {:>11.4e} {:>8.3f}", w.steps(),

@@ -45,7 +45,9 @@ set(cli_cases
     run_packing_missing_file
     run_packing_corrupt
     run_ballast_needs_sleeper
-    plot_series)
+    plot_series
+    info_run_outputs
+    info_bad_files)
 
 foreach(case IN LISTS cli_cases)
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:polydem> ${case})

@@ -593,6 +593,50 @@ case_run_ballast_needs_sleeper() {
   expect_nothing_written "$work/o"
 }
 
+# polydem info on the final.h5 and series.h5 of a short run: aligned key: value lines, the deck
+# only with --deck, exit status 0.
+case_info_run_outputs() {
+  write_deck deck.toml
+  expect_ok run deck.toml -o "$work/o"
+  expect_ok info o/final.h5
+  [[ ! -s err ]] || fail "stderr not empty: $(cat err)"
+  grep -Eq '^file: +o/final\.h5$' out || fail "no file line: $(cat out)"
+  grep -Eq '^format: +polydem-final-1 \(final state\)$' out || fail "no format line: $(cat out)"
+  grep -Eq '^step: +20$' out || fail "no step line: $(cat out)"
+  grep -Eq '^time: +2e-05 s$' out || fail "no time line: $(cat out)"
+  grep -Eq '^particles: +1$' out || fail "no particles line: $(cat out)"
+  grep -Eq '^deck: +[0-9]+ lines \(--deck prints the resolved deck\)$' out || fail "no deck hint: $(cat out)"
+  grep -Eq '^usable: +yes$' out || fail "no usable line: $(cat out)"
+  grep -q '^\[time\]$' out && fail "the deck is printed without --deck: $(cat out)"
+  local col
+  col=$(sed -nE 's/^(format: +).*/\1/p' out | wc -c)
+  [[ $(sed -nE 's/^(particles: +).*/\1/p' out | wc -c) -eq $col ]] || fail "values not aligned: $(cat out)"
+  expect_ok info o/final.h5 --deck
+  grep -q '^---- resolved deck ----$' out || fail "no deck header: $(cat out)"
+  grep -Eq '^steps = 20$' out || fail "the deck lacks steps = 20: $(cat out)"
+  grep -q '^---- end of deck ----$' out || fail "no end of deck: $(cat out)"
+  expect_ok info o/series.h5
+  grep -Eq '^format: +polydem-series-1 \(series\)$' out || fail "no series format line: $(cat out)"
+  grep -Eq '^rows: +[0-9]+$' out || fail "no rows line: $(cat out)"
+  grep -Eq '^time range: +0 to 2e-05 s$' out || fail "no time range line: $(cat out)"
+  grep -Eq '^probes: +[0-9]+( \(gids [0-9, .]+\))?$' out || fail "no probes line: $(cat out)"
+  grep -Eq '^sleeper: +no$' out || fail "no sleeper line: $(cat out)"
+}
+
+# polydem info on what is not a polydem file: exit status 1 and a message naming the file.
+case_info_bad_files() {
+  printf 'not an HDF5 file\n' >notes.txt
+  expect_error "notes.txt: is not an HDF5 file" info notes.txt
+  expect_error "no-such.h5: does not exist" info no-such.h5
+  check_h5 'h5py.File("foreign.h5", "w").attrs["format"] = "netcdf-4"'
+  expect_error "foreign.h5: not a polydem file (format attribute 'netcdf-4'" info foreign.h5
+  [[ ! -s out ]] || fail "stdout not empty for a foreign file: $(cat out)"
+  write_deck deck.toml
+  expect_ok run deck.toml -o "$work/o"
+  head -c 2000 o/final.h5 >short.h5
+  expect_error "short.h5: is an HDF5 file that HDF5 cannot open (truncated or damaged?)" info short.h5
+}
+
 declare -F "case_$case_name" >/dev/null || fail "unknown case"
 "case_$case_name"
 echo "PASS [$case_name]"

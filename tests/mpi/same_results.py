@@ -66,15 +66,8 @@ def compare_h5(pa, pb, errors):
                     errors.append(f"{pa.name}:/{name}: values differ{first}")
 
 
-def main():
-    global EXCEPT_DECK
-    args = sys.argv[1:]
-    if args and args[0] == "--except-deck":
-        EXCEPT_DECK = True
-        args = args[1:]
-    if len(args) != 2:
-        sys.exit(__doc__)
-    a, b = Path(args[0]), Path(args[1])
+def compare_dirs(a, b):
+    """The differences between run directories a and b (empty: the same results)."""
     errors = []
     names = ["final.h5", "series.h5", "packing.h5", "cycles.csv"]
     compared = 0
@@ -93,10 +86,24 @@ def main():
             compare_h5(pa, pb, errors)
     if compared < 2:
         errors.append(f"expected at least final.h5 and series.h5 in {a} and {b}")
+    return errors, compared
+
+
+def main():
+    global EXCEPT_DECK
+    args = sys.argv[1:]
+    if args and args[0] == "--except-deck":
+        EXCEPT_DECK = True
+        args = args[1:]
+    if len(args) != 2:
+        sys.exit(__doc__)
+    a, b = Path(args[0]), Path(args[1])
+    errors, compared = compare_dirs(a, b)
     for e in errors:
         print(e)
     print(f"{'DIFFERENT' if errors else 'same'}: {a} vs {b} ({compared} files)")
     sys.exit(1 if errors else 0)
 
 
-main()
+if __name__ == "__main__":
+    main()

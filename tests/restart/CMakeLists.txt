@@ -1,0 +1,39 @@
+# Restart tests (labels regression, mpi for several ranks): the small ballast bed (two load
+# cycles) interrupted in every way issue 6 lists — a checkpoint mid-cycle continued on 1→1, 2→2,
+# 2→3 and 4→1 ranks, SIGKILL at random moments and during checkpoint writes, SIGTERM, SIGUSR1
+# through mpiexec, --walltime, corrupted and truncated checkpoints, a checkpoint that cannot be
+# written — each continued with `polydem restart` and compared bit for bit with the uninterrupted
+# run (restart_cases.py; tests/mpi/same_results.py).
+find_program(POLYDEM_RESTART_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+set(deck ${PROJECT_SOURCE_DIR}/tests/regression/small_bed.toml)
+set(packing ${PROJECT_BINARY_DIR}/tests/regression/small_bed/pack/packing.h5)
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+# Checkpoints every 0.04 s of simulated time (the run lasts 0.25 s: the last three kept are at
+# t = 0.20, 0.24 and the end).
+set(run_args run ${deck} --packing ${packing} --set checkpoint.every_time=0.04)
+
+add_test(NAME restart.reference COMMAND $<TARGET_FILE:polydem> ${run_args} -o ${work}/reference)
+set_tests_properties(restart.reference PROPERTIES FIXTURES_SETUP restart_reference FIXTURES_REQUIRED small_bed_packing
+                                                  LABELS regression)
+
+# polydem_restart_case(NAME NP LABEL case params...)
+function(polydem_restart_case name np label)
+  add_test(NAME restart.${name}
+           COMMAND ${POLYDEM_RESTART_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/restart_cases.py ${ARGN}
+                   --polydem $<TARGET_FILE:polydem> --mpiexec ${MPIEXEC_EXECUTABLE} --work ${work}/${name}
+                   --reference ${work}/reference -- ${run_args})
+  set_tests_properties(restart.${name} PROPERTIES FIXTURES_REQUIRED "restart_reference;small_bed_packing"
+                                                  PROCESSORS ${np} LABELS ${label} TIMEOUT 900)
+endfunction()
+
+# Mid-cycle: t = 0.2 s is the peak load of cycle 2.
+polydem_restart_case(midcycle_np1_to_np1 1 regression midway 1 1 0.2)
+polydem_restart_case(midcycle_np2_to_np2 2 mpi midway 2 2 0.2)
+polydem_restart_case(midcycle_np2_to_np3 3 mpi midway 2 3 0.2)
+polydem_restart_case(midcycle_np4_to_np1 4 mpi midway 4 1 0.2)
+polydem_restart_case(sigkill_loop 1 regression kill 6 20261214)
+polydem_restart_case(sigterm 1 regression signal SIGTERM 1)
+polydem_restart_case(sigusr1_np2 2 mpi signal SIGUSR1 2)
+polydem_restart_case(walltime 1 regression walltime 6)
+polydem_restart_case(corrupted_checkpoints 1 regression corrupt)
+polydem_restart_case(unwritable_checkpoint 1 regression unwritable)
