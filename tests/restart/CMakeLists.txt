@@ -10,7 +10,8 @@ set(packing ${PROJECT_BINARY_DIR}/tests/regression/small_bed/pack/packing.h5)
 set(work ${CMAKE_CURRENT_BINARY_DIR})
 # Checkpoints every 0.04 s of simulated time (the run lasts 0.25 s: the last three kept are at
 # t = 0.20, 0.24 and the end).
-set(run_args run ${deck} --packing ${packing} --set checkpoint.every_time=0.04)
+# ParaView snapshots every 0.05 s: they must continue across a restart too.
+set(run_args run ${deck} --packing ${packing} --set checkpoint.every_time=0.04 --set output.snapshot_every=0.05)
 
 add_test(NAME restart.reference COMMAND $<TARGET_FILE:polydem> ${run_args} -o ${work}/reference)
 set_tests_properties(restart.reference PROPERTIES FIXTURES_SETUP restart_reference FIXTURES_REQUIRED small_bed_packing
@@ -37,3 +38,8 @@ polydem_restart_case(sigusr1_np2 2 mpi signal SIGUSR1 2)
 polydem_restart_case(walltime 1 regression walltime 6)
 polydem_restart_case(corrupted_checkpoints 1 regression corrupt)
 polydem_restart_case(unwritable_checkpoint 1 regression unwritable)
+
+# The reference's snapshots: a well-formed XDMF index whose every dataset exists as declared.
+add_test(NAME restart.reference_xdmf
+         COMMAND ${POLYDEM_RESTART_PYTHON} ${PROJECT_SOURCE_DIR}/tools/post/check_xdmf.py ${work}/reference/snapshots.xmf)
+set_tests_properties(restart.reference_xdmf PROPERTIES FIXTURES_REQUIRED restart_reference LABELS regression)

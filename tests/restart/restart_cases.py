@@ -64,6 +64,18 @@ class Runner:
 
     def same_as_reference(self):
         errors, _ = same_results.compare_dirs(Path(self.ref), self.work)
+        # The snapshots and their index, when the reference has them.
+        ref_index = Path(self.ref) / "snapshots.xmf"
+        if ref_index.exists():
+            mine = self.work / "snapshots.xmf"
+            if not mine.exists() or mine.read_text() != ref_index.read_text():
+                errors.append("snapshots.xmf differs")
+            for snap in sorted((Path(self.ref) / "snapshots").glob("snap_*.h5")):
+                other = self.work / "snapshots" / snap.name
+                if not other.exists():
+                    errors.append(f"{other} is missing")
+                else:
+                    same_results.compare_h5(snap, other, errors)
         if errors:
             fail("results differ from the uninterrupted run:\n  " + "\n  ".join(errors[:20]))
         print(f"same as {self.ref}")
@@ -73,8 +85,9 @@ class Runner:
 
 
 def drop_after(r, keep):
-    """Removes the outputs and every checkpoint newer than `keep`, as a kill right after it would."""
-    for name in ("final.h5", "series.h5", "cycles.csv"):
+    """Removes the outputs and every checkpoint newer than `keep`, as a kill right after it would
+    (the snapshots stay: the restart rewrites those after the checkpoint and the index)."""
+    for name in ("final.h5", "series.h5", "cycles.csv", "snapshots.xmf"):
         (r.work / name).unlink(missing_ok=True)
     tag = keep.stem[5:]
     for p in (r.work / "checkpoints").iterdir():
