@@ -7,7 +7,8 @@
 #   sbatch --nodes=1 --ntasks-per-node=16 run/slurm/ballast_box.slurm   # any other size
 #
 # The results (final.h5, series.h5, cycles.csv) are the same bit for bit whatever the number of
-# tasks; only the wall time changes. The job packs first (on all its tasks, the same packing as
+# tasks; only the wall time changes. A job that reaches its time limit checkpoints, resubmits
+# itself and the next job continues exactly (a chain until the run is done). The job packs first (on all its tasks, the same packing as
 # on one) when out/ballast_box/packing.h5 is missing. Everything here is explained in
 # run/slurm/README.md.
 #
@@ -16,6 +17,8 @@
 #SBATCH --ntasks-per-node=32
 #SBATCH --cpus-per-task=1
 #SBATCH --time=08:00:00
+# 5 minutes before the limit Slurm sends SIGUSR1 to the tasks: polydem checkpoints and exits 3.
+#SBATCH --signal=USR1@300
 #SBATCH --output=%x-%j.out
 ## Your site's partition and account, if it needs them:
 ##SBATCH --partition=compute
@@ -42,5 +45,22 @@ if [[ ! -f $out/packing.h5 ]]; then
   srun "$polydem" pack "$deck" -o "$out"
 fi
 
-# 2. Load on every task of the job. Exit status 2: the run went unstable (log.txt says where).
-srun "$polydem" run "$deck" --packing "$out/packing.h5" ${set_freq[@]+"${set_freq[@]}"} -o "$out/${freq}hz"
+# 2. Load on every task of the job, or continue from the last checkpoint of an earlier job of the
+# chain (on any number of tasks: the same results). Exit status 2: the run went unstable
+# (log.txt says where); 3: it stopped before the time limit with a checkpoint: the job
+# resubmits itself, and the next one continues.
+walltime=${WALLTIME:-07:50:00}               # a little less than --time
+run_dir=$out/${freq}hz
+if compgen -G "$run_dir/checkpoints/ckpt_*.h5" > /dev/null; then
+  step=(restart "$run_dir" --ranks-any)
+else
+  step=(run "$deck" --packing "$out/packing.h5" ${set_freq[@]+"${set_freq[@]}"} -o "$run_dir")
+fi
+rc=0
+srun "$polydem" "${step[@]}" --walltime "$walltime" || rc=$?
+if [[ $rc == 3 ]]; then
+  echo "stopped with a checkpoint: resubmitting to continue"
+  sbatch --export=ALL "$0"
+  exit 0
+fi
+exit $rc
