@@ -42,4 +42,22 @@ void remove_tmp(const std::string &tmp) {
   if (std::filesystem::is_regular_file(tmp, ec)) std::filesystem::remove(tmp, ec); // never leave a half file
 }
 
+void finish_collective(Agreement &ok, const parallel::Comm &comm, h5::Handle &file, const std::string &tmp,
+                       const std::string &path, const char *label,
+                       const std::function<void(const h5::Handle &)> &metadata) {
+  ok.step([&] { file.close({tmp, ""}); }); // collective H5Fclose
+  ok.step([&] {
+    if (!comm.root()) return;
+    h5::Handle f = h5::open_file(tmp);
+    metadata(f);
+    h5::flush(f, tmp);
+    f.close({tmp, ""});
+    publish(tmp, path);
+  });
+  if (!ok.failed()) return;
+  file = h5::Handle(); // collective close, errors ignored, before the .tmp goes
+  if (comm.root()) remove_tmp(tmp);
+  ok.raise(fmt::format("{} '{}': cannot write it: ", label, path));
+}
+
 } // namespace polydem::io

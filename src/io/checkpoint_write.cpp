@@ -132,20 +132,8 @@ std::string write_checkpoint(const parallel::Comm &comm, const std::string &path
   });
   for (const Column &c : bodies) ok.step([&] { write_column(file, tmp, c, n_bodies, body_rows, collective); });
   for (const Column &c : contacts) ok.step([&] { write_column(file, tmp, c, n_contacts, contact_rows, collective); });
-  ok.step([&] { file.close({tmp, ""}); }); // collective H5Fclose
-  ok.step([&] {
-    if (!comm.root()) return;
-    h5::Handle f = h5::open_file(tmp);
-    write_metadata(f, tmp, mine, comm.size(), checksum);
-    h5::flush(f, tmp);
-    f.close({tmp, ""});
-    publish(tmp, path);
-  });
-  if (ok.failed()) {
-    file = h5::Handle(); // collective close, errors ignored, before the .tmp goes
-    if (comm.root()) remove_tmp(tmp);
-    ok.raise(fmt::format("checkpoint '{}': cannot write it: ", path));
-  }
+  finish_collective(ok, comm, file, tmp, path, "checkpoint",
+                    [&](const h5::Handle &f) { write_metadata(f, tmp, mine, comm.size(), checksum); });
   return checksum;
 }
 

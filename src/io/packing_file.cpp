@@ -22,8 +22,8 @@
 #include "atomic_file.hpp"
 #include "h5_handle.hpp"
 #include "packing_check.hpp"
-#include "template_group.hpp"
 #include "polydem/core/error.hpp"
+#include "template_group.hpp"
 
 namespace polydem::io {
 
@@ -315,21 +315,10 @@ void write_collective(const parallel::Comm &comm, const std::string &path, const
   write_stones(r, [&](const char *name, h5::Kind kind, hsize_t cols, const void *data, const char *units) {
     ok.step([&] { h5::write_rows(file, tmp, name, kind, shape_of(n, cols), rows, data, units); });
   });
-  ok.step([&] { file.close({tmp, ""}); }); // collective H5Fclose
-  ok.step([&] {
-    if (!comm.root()) return;
-    h5::Handle f = h5::open_file(tmp);
+  finish_collective(ok, comm, file, tmp, path, "packing", [&](const h5::Handle &f) {
     write_head(f, tmp, p);
     write_report(f, tmp, p.report);
-    h5::flush(f, tmp);
-    f.close({tmp, ""});
-    publish(tmp, path);
   });
-  if (ok.failed()) {
-    file = h5::Handle(); // collective close, errors ignored, before the .tmp goes
-    if (comm.root()) remove_tmp(tmp);
-    ok.raise(fmt::format("packing '{}': cannot write it: ", path));
-  }
 }
 
 } // namespace

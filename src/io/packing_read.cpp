@@ -11,10 +11,10 @@
 #include <fmt/format.h>
 
 #include "h5_reader.hpp"
-#include "template_group.hpp"
 #include "packing_check.hpp"
 #include "polydem/core/error.hpp"
 #include "polydem/io/packing_file.hpp"
+#include "template_group.hpp"
 
 namespace polydem::io {
 

@@ -234,7 +234,7 @@ int detail::run_ballast_bed(const RunOptions &opt, const io::RunConfig &cfg, con
     for (std::size_t k = 0; k < st.size(); ++k) s.emplace_back(fmt::format("analysis.{}", k), st[k]);
     return s;
   };
-  detail::Checkpointer checkpoints(cfg, opt, dir, "ballast", packing_path);
+  detail::Checkpointer checkpoints(cfg, opt, dir, "ballast", packing_path, resume != nullptr);
   const auto row = [&] {
     io::SeriesRecord r = detail::record_of(w, cfg.output.probes);
     const World::BodyState s = w.body(sleeper);

@@ -56,7 +56,7 @@ bool same_bits(Real a, Real b) { return std::bit_cast<std::uint64_t>(a) == std::
 fs::path checkpoint_dir(const fs::path &out) { return out / "checkpoints"; }
 
 Checkpointer::Checkpointer(const io::RunConfig &cfg, const RunOptions &opt, fs::path out, std::string kind,
-                           std::string packing)
+                           std::string packing, bool resumed)
     : cfg_(cfg), opt_(opt), out_(std::move(out)), dir_(checkpoint_dir(out_)), kind_(std::move(kind)),
       packing_(std::move(packing)) {
   next_time_ = cfg.checkpoint.every_time;
@@ -64,6 +64,11 @@ Checkpointer::Checkpointer(const io::RunConfig &cfg, const RunOptions &opt, fs::
   install_stop_signals();
   agreed(opt.comm, [&] {
     std::error_code ec;
+    if (!resumed && fs::exists(dir_, ec)) {
+      fs::remove_all(dir_, ec);
+      POLYDEM_VERIFY(!ec,
+                     fmt::format("cannot remove the earlier run's checkpoints in {}: {}", dir_.string(), ec.message()));
+    }
     fs::create_directories(dir_, ec);
     POLYDEM_VERIFY(!ec, fmt::format("cannot create the checkpoint directory {}: {}", dir_.string(), ec.message()));
   });

@@ -33,9 +33,10 @@ enum class Due { No, Checkpoint, Stop };
 class Checkpointer {
 public:
   /// `kind` "run" or "ballast"; `packing` the bed's packing.h5 (ballast) to keep beside the
-  /// checkpoints. Creates DIR/checkpoints (rank 0).
+  /// checkpoints. Creates DIR/checkpoints (rank 0); a new run (not `resumed`) first removes the
+  /// checkpoints an earlier run left there, which would otherwise outrank its own.
   Checkpointer(const io::RunConfig &cfg, const RunOptions &opt, std::filesystem::path out, std::string kind,
-               std::string packing);
+               std::string packing, bool resumed);
   /// Collective, after every step: a checkpoint is due by simulated time, or (every 16 steps,
   /// rank 0's clock deciding) by the wall clock, or a stop was asked for (SIGTERM / SIGUSR1 on
   /// any rank, or --walltime about to run out): Stop means checkpoint, then stop.

@@ -43,7 +43,7 @@ int run_plain(const RunOptions &opt, const io::RunConfig &cfg, const Resume *res
   }
   const io::Checkpoint *from = resume ? &resume->checkpoint : nullptr;
   std::optional<io::SeriesWriter> series = open_series(w, cfg, dir, std::nullopt, from);
-  Checkpointer checkpoints(cfg, opt, dir, "run", "");
+  Checkpointer checkpoints(cfg, opt, dir, "run", "", resume != nullptr);
   const StepLoop loop{cfg,
                       log,
                       series ? &*series : nullptr,

@@ -17,6 +17,7 @@ RUN_ARGS are `run DECK ...` as for the reference (without -o). Cases:
                  names them and continues from the one before; with every checkpoint corrupted,
                  a clear error
   unwritable     a checkpoint that cannot be written: exit 1 naming it, the earlier checkpoint intact
+  rerun          a new run in a directory holding an earlier run's checkpoints removes them
 """
 import argparse
 import random
@@ -200,16 +201,23 @@ def case_unwritable(r):
     ref = sorted((Path(r.ref) / "checkpoints").glob("ckpt_*.h5"))
     if len(ref) < 2:
         fail("the reference needs 2 checkpoints")
-    # A directory (not empty) where the second checkpoint's temporary goes: it cannot be created.
+    # A directory (not empty) where a later checkpoint's temporary goes: it cannot be created. Made
+    # once the run has written its first checkpoint (a new run clears DIR/checkpoints first).
     block = r.work / "checkpoints" / (ref[-2].name + ".tmp")
+    proc = subprocess.Popen(r.cmd(1, r.run_args + ["-o", str(r.work)]), stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    t0 = time.time()
+    while not r.checkpoints() and proc.poll() is None and time.time() - t0 < 60:
+        time.sleep(0.005)
     block.mkdir(parents=True)
     (block / "x").write_text("in the way")
-    p = r.run()
-    (block / "x").unlink()
-    block.rmdir()
+    out, err = proc.communicate()
+    p = subprocess.CompletedProcess(proc.args, proc.returncode, out, err)
     if p.returncode != 1 or f"checkpoint '{r.work / 'checkpoints' / ref[-2].name}': cannot write it" not in p.stderr:
         fail(f"exit {p.returncode}, expected 1 naming the checkpoint: {p.stderr[-1500:]}")
     print(p.stderr.strip().splitlines()[-1][:300])
+    (block / "x").unlink()
+    block.rmdir()
     good = r.checkpoints()
     if not good or good[-1].name != ref[0].name or any(p.name >= ref[-2].name for p in good):
         fail(f"the checkpoints before the failed one are not all there, or a later one appeared: {good}")
@@ -217,6 +225,20 @@ def case_unwritable(r):
         if f.attrs["checksum"] != g.attrs["checksum"]:
             fail("the last good checkpoint is not the reference run's")
     r.restart(check=0)  # and the run continues from it once the way is clear
+    r.same_as_reference()
+
+
+def case_rerun(r):
+    # A stale checkpoint "newer" than any of the run's own, as an earlier, longer run in the same
+    # directory would leave: a new run removes it, so a restart cannot pick it up.
+    stale = r.work / "checkpoints" / "ckpt_999999999999.h5"
+    stale.parent.mkdir(parents=True)
+    stale.write_bytes(b"an earlier run's")
+    r.run(check=0)
+    names = [p.name for p in r.checkpoints()]
+    ref = [p.name for p in sorted((Path(r.ref) / "checkpoints").glob("ckpt_*.h5"))]
+    if names != ref:
+        fail(f"checkpoints {names}, expected the reference's {ref}")
     r.same_as_reference()
 
 
@@ -248,6 +270,8 @@ def main():
         case_corrupt(r)
     elif c == "unwritable":
         case_unwritable(r)
+    elif c == "rerun":
+        case_rerun(r)
     else:
         fail(f"unknown case {c}")
 
