@@ -39,6 +39,7 @@ polydem_restart_case(walltime 1 regression walltime 6)
 polydem_restart_case(corrupted_checkpoints 1 regression corrupt)
 polydem_restart_case(unwritable_checkpoint 1 regression unwritable)
 polydem_restart_case(new_run_clears_old_checkpoints 1 regression rerun)
+polydem_restart_case(checkpoints_by_the_clock 1 regression clock)
 
 # The reference's snapshots: a well-formed XDMF index whose every dataset exists as declared.
 add_test(NAME restart.reference_xdmf

@@ -18,6 +18,7 @@ RUN_ARGS are `run DECK ...` as for the reference (without -o). Cases:
                  a clear error
   unwritable     a checkpoint that cannot be written: exit 1 naming it, the earlier checkpoint intact
   rerun          a new run in a directory holding an earlier run's checkpoints removes them
+  clock          checkpoints every few wall-clock seconds ([checkpoint] every_minutes), 3 kept
 """
 import argparse
 import random
@@ -242,6 +243,18 @@ def case_rerun(r):
     r.same_as_reference()
 
 
+def case_clock(r):
+    # Checkpoints by the wall clock only (every 0.02 min = 1.2 s; the run takes several seconds).
+    r.run_args = r.run_args + ["--set", "checkpoint.every_time=0.0", "--set", "checkpoint.every_minutes=0.02"]
+    p = r.run(check=0)
+    written = [line for line in p.stdout.splitlines() if line.startswith("checkpoint ")]
+    if len(written) < 3:
+        fail(f"{len(written)} checkpoints by the clock (and the last), expected at least 3:\n" + "\n".join(written))
+    print("\n".join(written))
+    if len(r.checkpoints()) != 3:
+        fail(f"keep = 3, but {len(r.checkpoints())} checkpoints are left")
+
+
 def main():
     if "--" not in sys.argv:
         sys.exit(__doc__)
@@ -272,6 +285,8 @@ def main():
         case_unwritable(r)
     elif c == "rerun":
         case_rerun(r)
+    elif c == "clock":
+        case_clock(r)
     else:
         fail(f"unknown case {c}")
 
