@@ -41,6 +41,18 @@ polydem_restart_case(unwritable_checkpoint 1 regression unwritable)
 polydem_restart_case(new_run_clears_old_checkpoints 1 regression rerun)
 polydem_restart_case(checkpoints_by_the_clock 1 regression clock)
 
+# A plain deck (no [ballast]: kind "run", probes in the series): 500 stones settling, checkpoints
+# every 0.03 s, stopped at t = 0.06 s on 2 ranks and continued on 1.
+set(settle_args run ${PROJECT_SOURCE_DIR}/tests/mpi/settle_500.toml --set checkpoint.every_time=0.03)
+add_test(NAME restart.settle_reference COMMAND $<TARGET_FILE:polydem> ${settle_args} -o ${work}/settle_reference)
+set_tests_properties(restart.settle_reference PROPERTIES FIXTURES_SETUP restart_settle_reference LABELS regression)
+add_test(NAME restart.settle_np2_to_np1
+         COMMAND ${POLYDEM_RESTART_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/restart_cases.py midway 2 1 0.06
+                 --polydem $<TARGET_FILE:polydem> --mpiexec ${MPIEXEC_EXECUTABLE} --work ${work}/settle_np2_to_np1
+                 --reference ${work}/settle_reference -- ${settle_args})
+set_tests_properties(restart.settle_np2_to_np1 PROPERTIES FIXTURES_REQUIRED restart_settle_reference PROCESSORS 2
+                                                          LABELS mpi TIMEOUT 900)
+
 # The reference's snapshots: a well-formed XDMF index whose every dataset exists as declared.
 add_test(NAME restart.reference_xdmf
          COMMAND ${POLYDEM_RESTART_PYTHON} ${PROJECT_SOURCE_DIR}/tools/post/check_xdmf.py ${work}/reference/snapshots.xmf)
