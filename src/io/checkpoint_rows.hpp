@@ -44,7 +44,6 @@ public:
   /// The metadata rank 0 writes: attributes, walls, templates, scalars.
   void add_metadata(const Checkpoint &c);
   std::uint64_t value() const { return sum_; }
-  void set(std::uint64_t v) { sum_ = v; }
 
 private:
   void add_bytes(std::string_view object, std::uint64_t row, const void *data, std::size_t bytes);

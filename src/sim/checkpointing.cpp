@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "agreed.hpp"
+#include "polydem/core/timer.hpp"
 #include "stop_signals.hpp"
 
 namespace polydem::sim::detail {
@@ -74,7 +75,7 @@ Checkpointer::Checkpointer(const io::RunConfig &cfg, const RunOptions &opt, fs::
   });
 }
 
-Due Checkpointer::due(const World &w, const Stopwatch &) {
+Due Checkpointer::due(const World &w) {
   Due d = Due::No;
   const Real every = cfg_.checkpoint.every_time, eps = 1e-9 * w.options().dt;
   if (every > 0 && w.time() + eps >= next_time_) {

@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "polydem/core/timer.hpp"
 #include "polydem/io/checkpoint_file.hpp"
 #include "polydem/io/run_config.hpp"
 #include "polydem/sim/run.hpp"
@@ -40,7 +39,7 @@ public:
   /// Collective, after every step: a checkpoint is due by simulated time, or (every 16 steps,
   /// rank 0's clock deciding) by the wall clock, or a stop was asked for (SIGTERM / SIGUSR1 on
   /// any rank, or --walltime about to run out): Stop means checkpoint, then stop.
-  Due due(const World &w, const Stopwatch &wall);
+  Due due(const World &w);
   /// Writes the checkpoint of this step (collective), then keeps the newest `keep`.
   void write(const World &w, const Scalars &driver, RunLog &log);
   /// The simulated time of the next checkpoint by time (a driver scalar, restored on restart).

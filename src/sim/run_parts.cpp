@@ -109,7 +109,7 @@ int run_steps(World &w, std::int64_t end_step, const std::filesystem::path &dir,
       snapshots.maybe(w);
       output_seconds += t.lap();
     }
-    const Due due = ckpt.due(w, wall);
+    const Due due = ckpt.due(w);
     if (due != Due::No && w.steps() < end_step) ckpt.write(w, state(), log);
     if (due == Due::Stop && w.steps() < end_step) {
       print_thermo(log, w, first_step, end_step, wall.elapsed());
