@@ -1,6 +1,8 @@
 #include "toml_writer.hpp"
 
+#include <algorithm>
 #include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -70,13 +72,22 @@ bool is_table_array(const toml::node &n) { return n.is_array_of_tables() && !n.a
 void write_table(std::string &out, const toml::table &t, const std::string &path) {
   for (const auto &[k, v] : t)
     if (!v.is_table() && !is_table_array(v)) out += fmt::format("{} = {}\n", key_text(k.str()), value_text(v));
-  for (const auto &[k, v] : t) {
-    const std::string sub = path.empty() ? key_text(k.str()) : path + "." + key_text(k.str());
-    if (const auto *child = v.as_table()) {
+  // Sub-tables in the order the deck gave them (toml++ sorts keys by name): the order of
+  // [materials.*], [shapes.*], [walls.*] sets their ids, so text read back sets the same ones.
+  std::vector<std::pair<const toml::key *, const toml::node *>> subs;
+  for (const auto &[k, v] : t)
+    if (v.is_table() || is_table_array(v)) subs.emplace_back(&k, &v);
+  std::stable_sort(subs.begin(), subs.end(), [](const auto &a, const auto &b) {
+    const toml::source_position &x = a.first->source().begin, &y = b.first->source().begin;
+    return x.line != y.line ? x.line < y.line : x.column < y.column;
+  });
+  for (const auto &[k, v] : subs) {
+    const std::string sub = path.empty() ? key_text(k->str()) : path + "." + key_text(k->str());
+    if (const auto *child = v->as_table()) {
       out += fmt::format("\n[{}]\n", sub);
       write_table(out, *child, sub);
-    } else if (is_table_array(v)) {
-      for (const toml::node &e : *v.as_array()) {
+    } else {
+      for (const toml::node &e : *v->as_array()) {
         out += fmt::format("\n[[{}]]\n", sub);
         write_table(out, *e.as_table(), sub);
       }

@@ -47,7 +47,8 @@ set(cli_cases
     run_ballast_needs_sleeper
     plot_series
     info_run_outputs
-    info_bad_files)
+    info_bad_files
+    restart_bad_input)
 
 foreach(case IN LISTS cli_cases)
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:polydem> ${case})

@@ -637,6 +637,24 @@ case_info_bad_files() {
   expect_error "short.h5: is an HDF5 file that HDF5 cannot open (truncated or damaged?)" info short.h5
 }
 
+# polydem restart: bad input is a clear error naming what is wrong, writing nothing.
+case_restart_bad_input() {
+  expect_error "restart no-such-dir: no such run directory or checkpoint file" restart no-such-dir
+  mkdir empty
+  expect_error "no checkpoint in empty/checkpoints" restart empty
+  [[ ! -e empty/log.txt ]] || fail "a failed restart wrote a log"
+  expect_ok run "$source_dir/run/examples/settle.toml" --set time.end=0.002 -o "$work/s"
+  compgen -G "s/checkpoints/ckpt_*.h5" >/dev/null || fail "no checkpoint at the end of the run: $(ls s/checkpoints)"
+  expect_error "--until 0.001: the checkpoint s/checkpoints/ckpt_" restart s --until 0.001
+  # --walltime: HH:MM:SS, named when malformed (CLI11: exit status 105 for a validation error).
+  run run "$source_dir/run/examples/settle.toml" --walltime 1:xx -o "$work/w"
+  [[ $rc -ne 0 ]] && grep -qF -- "--walltime" err && grep -qF "is not HH:MM:SS" err || fail "bad --walltime: rc $rc, $(cat err)"
+  # A finished run extended with --until: it continues from its last checkpoint to the new end.
+  expect_ok restart s --until 0.004
+  grep -q "^restart    from s/checkpoints/ckpt_" out || fail "no restart line: $(cat out)"
+  grep -Eq '^ +[0-9]+ +0\.004[0-9]* +100\.0%' out || fail "the extended run did not reach t = 0.004: $(tail -20 out)"
+}
+
 declare -F "case_$case_name" >/dev/null || fail "unknown case"
 "case_$case_name"
 echo "PASS [$case_name]"

@@ -113,7 +113,7 @@ def case_midway(r, a_np, b_np, t):
 
 def case_kill(r, n, seed):
     rng = random.Random(seed)
-    kills = 0
+    kills = write_kills = 0
     first = True
     while True:
         args = r.run_args + ["-o", str(r.work)] if first or not r.checkpoints() else ["restart", str(r.work)]
@@ -121,12 +121,13 @@ def case_kill(r, n, seed):
         p = r.start(args)
         if kills < n:
             at_write = kills % 2 == 1
-            t0, delay = time.time(), rng.uniform(0.5, 3.0)
+            t0, delay = time.time(), rng.uniform(0.3, 1.5)
             while p.poll() is None:
                 tmp = list((r.work / "checkpoints").glob("ckpt_*.h5.tmp")) if at_write else []
                 if tmp or (not at_write and time.time() - t0 > delay) or time.time() - t0 > 20:
                     p.send_signal(signal.SIGKILL)
                     kills += 1
+                    write_kills += 1 if tmp else 0
                     print(f"kill {kills}: {'during a checkpoint write' if tmp else f'after {time.time() - t0:.2f} s'}")
                     break
                 time.sleep(0.002)
@@ -135,8 +136,9 @@ def case_kill(r, n, seed):
             break
         if rc != -signal.SIGKILL:
             fail(f"exit code {rc}: {p.stderr.read()[-3000:]}")
-    if kills < n:
-        fail(f"the run finished after {kills} kills: make it longer")
+    # A fast machine may finish the run before all n kills: at least 3, one during a write.
+    if kills < min(n, 3) or write_kills < 1:
+        fail(f"the run finished after {kills} kills ({write_kills} during a write): make it longer")
     r.same_as_reference()
 
 

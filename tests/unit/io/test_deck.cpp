@@ -113,3 +113,24 @@ TEST_F(DeckTest, SyntaxErrorsAndOverrides) {
 }
 
 } // namespace
+
+// The resolved deck keeps the deck's order of tables (their ids follow it), so a checkpoint's
+// deck text read back gives the same set-up; reading it again gives the same text.
+TEST_F(DeckTest, ResolvedTextKeepsTheTableOrderAndReadsBackTheSame) {
+  const std::string path = write("[shapes.zeta]\nkind = 1\n[shapes.alpha]\nkind = 2\n[[walls]]\nn = 1\n"
+                                 "[materials.m2]\nx = 1\n[materials.m1]\nx = 2.5\n");
+  Deck deck(path, {"materials.m1.x=3.25"});
+  const std::string text = deck.resolved();
+  EXPECT_LT(text.find("[shapes.zeta]"), text.find("[shapes.alpha]")) << text;
+  EXPECT_LT(text.find("[[walls]]"), text.find("[materials.m2]")) << text;
+  EXPECT_LT(text.find("[materials.m2]"), text.find("[materials.m1]")) << text;
+  EXPECT_NE(text.find("x = 3.25"), std::string::npos) << text;
+  Deck again(DeckText{"ckpt.h5 (deck)", text});
+  EXPECT_EQ(again.resolved(), text);
+  DeckTable shapes = again.root().table("shapes");
+  EXPECT_EQ(shapes.table_keys(), (std::vector<std::string>{"zeta", "alpha"}));
+  EXPECT_NE(error_of([] {
+              Deck bad(DeckText{"ckpt.h5 (deck)", "[a\n"});
+            }).find("ckpt.h5 (deck):1:"),
+            std::string::npos);
+}
