@@ -41,6 +41,10 @@ int restart_run(const RunOptions &opt, std::ostream &console) {
   if (opt.comm.root())
     for (const std::string &m : rejected) console << "polydem: warning: skipping an unusable checkpoint: " << m << '\n';
   const io::RunConfig cfg = collectively([&] { return io::read_run_config_text(resume.path + " (deck)", c.deck); });
+  if (cfg.resolved != c.deck)
+    throw CollectiveError(fmt::format("restart: the deck stored in {} does not read back to the same text (was it "
+                                      "written by another polydem version?)",
+                                      resume.path));
   RunOptions o = opt;
   o.deck = cfg.file;
   if (c.kind == "ballast") {
