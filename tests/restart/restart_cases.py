@@ -105,6 +105,10 @@ def case_midway(r, a_np, b_np, t):
     if keep == ckpts[-1]:
         fail(f"no checkpoint before the end near t = {t} (have {times})")
     drop_after(r, keep)
+    if a_np != b_np:  # another rank count needs --ranks-any
+        p = r.call(b_np, ["restart", str(r.work)], None)
+        if p.returncode != 1 or "add --ranks-any" not in p.stderr:
+            fail(f"a restart from {a_np} on {b_np} ranks without --ranks-any: exit {p.returncode}, {p.stderr[-800:]}")
     p = r.restart(b_np, check=0)
     if f"from {keep}" not in p.stdout:
         fail(f"the restart did not say it continued from {keep}")
