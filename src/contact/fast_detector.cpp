@@ -71,7 +71,7 @@ void run_tests(const detail::PairContext &ctx, const detail::FeatureList &la, co
 } // namespace
 
 void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb, const DetectorOptions &opt,
-                 PairCache &cache, ContactBuffer &out) {
+                 PairCache &cache, PairListStore &lists, ContactBuffer &out) {
   out.count = 0;
   out.status = DetectStatus::Ok;
   const detail::PairContext ctx = detail::make_context(a, pa, b, pb, opt);
@@ -82,7 +82,7 @@ void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pos
     const detail::ListMotion m =
         motion_bound(cache, fr, fr.sa * a.core_radius, fr.sb * b.core_radius, ctx.reach, margin);
     if (m.moved_b - margin < cache.slack) {
-      if (cache.state == PairCache::State::Near) detail::run_pair_lists(ctx, cache, m, out);
+      if (cache.state == PairCache::State::Near) detail::run_pair_lists(ctx, cache, lists.entries(cache), m, out);
       return;
     }
   }
@@ -101,6 +101,7 @@ void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pos
   if (g.gap >= ctx.reach + margin) {
     cache.state = PairCache::State::Apart;
     cache.slack = g.gap - ctx.reach - 2 * margin;
+    lists.release(cache);
     return;
   }
   const Vec3 n = rotate_inv(pa.q, g.axis), nb = fr.dir_a_to_b(n);
@@ -113,11 +114,16 @@ void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pos
   Candidates ca, cb;
   select(a, height_a, min_b - rho - margin, +1, ca);
   select(b, height_b, max_a + rho + margin, -1, cb);
-  if (detail::build_pair_lists(ctx, ca.list(), cb.list(), rho + margin, cache)) {
+  PairCache::Entry listed[PairCache::kMaxPairs];
+  if (detail::build_pair_lists(ctx, ca.list(), cb.list(), rho + margin, listed, cache)) {
+    const int listed_n = cache.count[0] + cache.count[1] + cache.count[2];
+    PairCache::Entry *const entries = lists.reserve(cache, listed_n);
+    std::copy(listed, listed + listed_n, entries);
     cache.state = PairCache::State::Near;
     cache.slack = std::min(skin, g.gap) - 2 * margin;
-    detail::run_pair_lists(ctx, cache, {ctx.reach + margin, margin, margin}, out);
+    detail::run_pair_lists(ctx, cache, entries, {ctx.reach + margin, margin, margin}, out);
   } else {
+    lists.release(cache);
     run_tests(ctx, ca.list(), cb.list(), out);
   }
 }

@@ -54,9 +54,9 @@ void point_pairs(const FeatureList &lf, const Vec3 &p, const CoreView &c, Real s
 } // namespace
 
 bool build_pair_lists(const PairContext &ctx, const FeatureList &ca, const FeatureList &cb, Real threshold,
-                      PairCache &cache) {
+                      PairCache::Entry *entries, PairCache &cache) {
   const Real sa = ctx.frame.sa, sb = ctx.frame.sb;
-  ListWriter w{cache.entries, threshold};
+  ListWriter w{entries, threshold};
   int ends[3];
   for (int k = 0; k < ca.num_vertices; ++k) {
     const int i = ca.vertices[k];
@@ -92,9 +92,10 @@ bool build_pair_lists(const PairContext &ctx, const FeatureList &ca, const Featu
   return true;
 }
 
-void run_pair_lists(const PairContext &ctx, const PairCache &cache, const ListMotion &motion, ContactBuffer &out) {
+void run_pair_lists(const PairContext &ctx, const PairCache &cache, const PairCache::Entry *entries,
+                    const ListMotion &motion, ContactBuffer &out) {
   const Real keep_below = motion.keep_below;
-  const PairCache::Entry *e = cache.entries;
+  const PairCache::Entry *e = entries;
   const PairCache::Entry *const end_a = e + cache.count[0], *const end_b = end_a + cache.count[1],
                                 *const end_e = end_b + cache.count[2];
   int last = -1;

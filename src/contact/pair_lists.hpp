@@ -17,9 +17,10 @@ inline int pair_first(std::uint32_t p) { return static_cast<int>(p >> 11); }
 inline FeatureKind pair_kind(std::uint32_t p) { return static_cast<FeatureKind>((p >> 9) & 3u); }
 inline int pair_second(std::uint32_t p) { return static_cast<int>(p & 511u); }
 
-/// Fills cache.pairs/count from the candidates; false when a list overflows (then nothing cached).
+/// Fills `entries` (the cache's block) and cache.count from the candidates; false when a list
+/// overflows (then nothing cached).
 bool build_pair_lists(const PairContext &ctx, const FeatureList &ca, const FeatureList &cb, Real threshold,
-                      PairCache &cache);
+                      PairCache::Entry *entries, PairCache &cache);
 
 /// How far things may have moved since the lists were built (m, margins included).
 struct ListMotion {
@@ -29,6 +30,7 @@ struct ListMotion {
 };
 
 /// Tests every cached pair that may touch after the motion and finishes the contact set.
-void run_pair_lists(const PairContext &ctx, const PairCache &cache, const ListMotion &motion, ContactBuffer &out);
+void run_pair_lists(const PairContext &ctx, const PairCache &cache, const PairCache::Entry *entries,
+                    const ListMotion &motion, ContactBuffer &out);
 
 } // namespace polydem::contact::detail

@@ -9,13 +9,31 @@
 namespace polydem::interactions {
 
 int ContactHistory::find(const ContactKey &key) const {
-  const auto it = std::lower_bound(keys_.begin(), keys_.end(), key);
-  return it != keys_.end() && *it == key ? static_cast<int>(it - keys_.begin()) : -1;
+  // A galloping search from the last answer: the World visits pairs in key order, so the next key
+  // is usually a few slots on (the same slot as a full binary search, in O(log distance)).
+  const size_t n = keys_.size(), hint = std::min(cursor_, n);
+  const auto first = keys_.begin();
+  size_t lo, hi;
+  if (hint < n && keys_[hint] < key) { // the answer is after hint
+    size_t step = 1;
+    while (hint + step < n && keys_[hint + step] < key) step *= 2;
+    lo = hint + step / 2 + 1;
+    hi = std::min(hint + step, n);
+  } else { // at or before hint
+    size_t step = 1;
+    while (step <= hint && !(keys_[hint - step] < key)) step *= 2;
+    lo = step > hint ? 0 : hint - step + 1;
+    hi = hint - step / 2;
+  }
+  cursor_ = static_cast<size_t>(
+      std::lower_bound(first + static_cast<std::ptrdiff_t>(lo), first + static_cast<std::ptrdiff_t>(hi), key) - first);
+  return cursor_ < n && keys_[cursor_] == key ? static_cast<int>(cursor_) : -1;
 }
 
 void ContactHistory::begin_step() {
   alive_.assign(keys_.size(), 0);
   fresh_.clear();
+  cursor_ = 0;
 }
 
 ContactState ContactHistory::state(const ContactKey &key) const {

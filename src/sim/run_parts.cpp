@@ -99,7 +99,7 @@ int run_steps(World &w, std::int64_t end_step, const std::filesystem::path &dir,
     } catch (const Unstable &e) {
       log.line(fmt::format("polydem: error: {}", e.what()));
       log.line(fmt::format("{}; no final.h5 was written", loop.kept));
-      print_phase_table(log, w, output_seconds + ckpt.seconds(), wall.elapsed());
+      print_phase_table(log, w, first_step, output_seconds + ckpt.seconds(), wall.elapsed());
       return 2;
     }
     if (loop.after_step) loop.after_step();
@@ -115,7 +115,7 @@ int run_steps(World &w, std::int64_t end_step, const std::filesystem::path &dir,
       print_thermo(log, w, first_step, end_step, wall.elapsed());
       log.line(fmt::format("stopped at step {} (t = {:.6g} s): {}; continue with `polydem restart {}`", w.steps(),
                            w.time(), ckpt.stop_reason(), dir.string()));
-      print_phase_table(log, w, output_seconds + ckpt.seconds(), wall.elapsed());
+      print_phase_table(log, w, first_step, output_seconds + ckpt.seconds(), wall.elapsed());
       return 3;
     }
     if (thermo_due(w.steps())) {
@@ -131,7 +131,7 @@ int run_steps(World &w, std::int64_t end_step, const std::filesystem::path &dir,
     io::write_final(w.comm(), (dir / "final.h5").string(), w.store(), w.time(), w.steps(), cfg.resolved);
     output_seconds += t.lap();
   }
-  print_phase_table(log, w, output_seconds + ckpt.seconds(), wall.elapsed());
+  print_phase_table(log, w, first_step, output_seconds + ckpt.seconds(), wall.elapsed());
   log.line(fmt::format("checkpoints: {:.2f} s in all ({:.2f} % of the run)", ckpt.seconds(),
                        100 * ckpt.seconds() / std::max(wall.elapsed(), 1e-9)));
   log.line(loop.results);

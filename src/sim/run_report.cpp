@@ -70,13 +70,15 @@ void print_thermo(RunLog &log, const World &w, std::int64_t first_step, std::int
                        w.max_overlap_ratio()));
 }
 
-void print_phase_table(RunLog &log, const World &w, double output_seconds, double wall_seconds) {
+void print_phase_table(RunLog &log, const World &w, std::int64_t first_step, double output_seconds,
+                       double wall_seconds) {
   const parallel::Comm &c = w.comm();
   const int ranks = c.size();
   log.line(ranks == 1 ? "phase times (1 rank: min = avg = max)"
                       : fmt::format("phase times over {} ranks (s: min / avg / max; % and us/step of the max)", ranks));
   log.line(fmt::format("  {:<14} {:>10} {:>7} {:>12}", "phase", "s", "%", "us/step"));
-  const double steps = std::max<double>(1, static_cast<double>(w.steps()));
+  // The times are this process's: per step of the steps it ran (a restart's, not the whole run's).
+  const double steps = std::max<double>(1, static_cast<double>(w.steps() - first_step));
   const auto row = [&](const std::string &name, double mine) {
     const std::vector<double> all = c.allgather<double>(std::span<const double>(&mine, 1));
     const double lo = *std::min_element(all.begin(), all.end()), hi = *std::max_element(all.begin(), all.end());

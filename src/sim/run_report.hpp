@@ -17,6 +17,8 @@ void print_banner(RunLog &log, const RunOptions &opt, const io::RunConfig &cfg, 
 void print_thermo_header(RunLog &log);
 /// The rate and ETA count the steps since first_step (the run's, or its restart's, first).
 void print_thermo(RunLog &log, const World &w, std::int64_t first_step, std::int64_t total_steps, double wall_seconds);
-void print_phase_table(RunLog &log, const World &w, double output_seconds, double wall_seconds);
+/// Phase times per step of the steps since first_step, and particle-steps/s over them.
+void print_phase_table(RunLog &log, const World &w, std::int64_t first_step, double output_seconds,
+                       double wall_seconds);
 
 } // namespace polydem::sim

@@ -34,7 +34,11 @@ void World::narrow_phase() {
   contact::ContactBuffer buf{scratch, contact::kMaxPairContacts, 0, contact::DetectStatus::Ok};
   contacts_buf_.clear();
   contact_offsets_.assign(1, 0);
-  for (size_t p = 0; p < pairs_.size(); ++p) {
+  if (pair_lists_.wasteful()) pair_lists_.compact(caches_);
+  const size_t n_pairs = pairs_.size();
+  for (size_t p = 0; p < n_pairs; ++p) {
+    // The caches are too many for the CPU caches: ask for the next pairs' ahead of time.
+    if (p + 16 < n_pairs) __builtin_prefetch(&caches_[p + 16]);
     const auto [a, b, dk] = pairs_[p];
     // B relative to A from unshifted coordinates plus the integer image offset (DESIGN.md §4).
     const contact::Pose pa{{0, 0, 0}, store_.q[a], store_.scale[a]};
@@ -43,7 +47,7 @@ void World::narrow_phase() {
     if (opt_.reference_detector)
       contact::detect_reference(va, pa, vb, pb, detector_, buf);
     else
-      contact::detect_fast(va, pa, vb, pb, detector_, caches_[p], buf);
+      contact::detect_fast(va, pa, vb, pb, detector_, caches_[p], pair_lists_, buf);
     if (buf.status == contact::DetectStatus::CoresIntersect)
       throw Unstable(fmt::format("unstable at step {} (t = {:.6g} s): the cores of particles gid {} and {} "
                                  "intersect (overlap beyond both dilation radii); reduce the time step",

@@ -93,7 +93,9 @@ void World::build_pairs() {
   // Carry each surviving pair's narrow-phase cache over, matched by its key.
   std::vector<PairKey> keys;
   std::vector<Pair> pairs;
-  std::vector<contact::PairCache> caches;
+  // Into the spare buffer, swapped in at the end: ~1 kB per pair, no fresh pages once sizes settle.
+  std::vector<contact::PairCache> &caches = spare_caches_;
+  caches.clear();
   keys.reserve(found.size());
   pairs.reserve(found.size());
   caches.reserve(found.size());
@@ -108,7 +110,8 @@ void World::build_pairs() {
   }
   pair_keys_ = std::move(keys);
   pairs_ = std::move(pairs);
-  caches_ = std::move(caches);
+  caches_.swap(caches);
+  pair_lists_.compact(caches_); // the lists in pair order; those of ended pairs dropped
 }
 
 void World::check_big_bodies() const {

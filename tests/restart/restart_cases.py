@@ -22,6 +22,7 @@ RUN_ARGS are `run DECK ...` as for the reference (without -o). Cases:
 """
 import argparse
 import random
+import re
 import signal
 import subprocess
 import sys
@@ -112,7 +113,21 @@ def case_midway(r, a_np, b_np, t):
     p = r.restart(b_np, check=0)
     if f"from {keep}" not in p.stdout:
         fail(f"the restart did not say it continued from {keep}")
+    check_phase_table(p.stdout)
     r.same_as_reference()
+
+
+def check_phase_table(out):
+    """The restart's phase table counts its own steps: total us/step = its seconds / its steps
+    (on several ranks the slowest rank's seconds)."""
+    m = re.search(r"restart +from .* \(step (\d+),.*to step (\d+)", out)
+    total = re.findall(r"^  total +(?:[0-9.]+ / [0-9.]+ / )?([0-9.]+) +[0-9.]+% +([0-9.]+)$", out, re.M)  # max
+    if not m or not total:
+        fail(f"no restart line or phase table in the restart's output:\n{out[-2000:]}")
+    steps = int(m.group(2)) - int(m.group(1))
+    seconds, per_step = float(total[-1][0]), float(total[-1][1])
+    if abs(per_step - 1e6 * seconds / steps) > 0.02 * per_step + 0.01:
+        fail(f"phase table: {per_step} us/step for {seconds} s over the restart's {steps} steps")
 
 
 def case_kill(r, n, seed):

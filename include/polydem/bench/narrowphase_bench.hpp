@@ -56,6 +56,7 @@ private:
   std::vector<std::unique_ptr<contact::PackedCore>> cores_;
   std::vector<contact::CoreView> views_;
   std::vector<Pair> pairs_;
+  contact::PairListStore lists_;
   int visits_ = 0;
   std::vector<contact::FeatureContact> buffer_;
 };

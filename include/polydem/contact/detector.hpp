@@ -16,7 +16,10 @@
 // order features are visited. Both detectors are pure (no allocation, no exceptions) and return
 // identical contact sets; the fast one prunes exactly and is warm-started from a per-pair cache.
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
+#include <vector>
 
 #include "polydem/contact/feature_contact.hpp"
 #include "polydem/contact/gjk.hpp"
@@ -36,8 +39,9 @@ void detect_reference(const CoreView &a, const Pose &pa, const CoreView &b, cons
 /// less than `slack` since — a bound D computed in O(1) from the relative pose (|Δt| + 2 R_B |vec(Δq)|).
 /// A listed pair whose distance then was d₀ is skipped while d₀ − D ≥ r_A + r_B: it cannot touch;
 /// a vertex pair whose owner gap was g₀ is skipped while the vertex moved less than g₀: it cannot
-/// be owned. The cache assumes the pair's shapes and scales do not change: reset it (PairCache{})
-/// if they do.
+/// be owned. The cache assumes the pair's shapes and scales do not change: release its list and
+/// start afresh (PairCache{}) if they do. The lists themselves live in a PairListStore, so that
+/// the caches and lists a step reads lie close together in memory (most pairs need no list).
 struct PairCache {
   static constexpr int kMaxPairs = 96; ///< the three lists together; beyond, the pair is not cached
   enum class State : std::uint8_t { Empty, Apart, Near };
@@ -50,19 +54,43 @@ struct PairCache {
   // Hot fields first: a visit with a valid cache reads these and its few entries only.
   State state = State::Empty;
   std::uint8_t count[3] = {0, 0, 0}; ///< vertex-of-A pairs, vertex-of-B pairs, edge pairs (in order)
+  std::uint8_t room = 0;             ///< entries its place in the PairListStore holds
+  std::int32_t list = -1;            ///< where its lists start in the PairListStore (-1: none)
   Real slack = 0;                    ///< the state holds while B's points moved less than this (m)
   Quat ref_q{1, 0, 0, 0};            ///< relative pose (B in A's frame) when the state was set
   Vec3 ref_t{0, 0, 0};
   Real ref_t_norm = 0;
-  Entry entries[kMaxPairs];
   GjkCache gjk;
+};
+
+/// The feature-pair lists of many PairCaches in one array, each list contiguous at
+/// PairCache::list with room for PairCache::room entries. A relisted cache rewrites its place when
+/// the new list fits, else appends; compact() packs the lists in the caches' order — the order a
+/// step reads them — and drops the rest.
+class PairListStore {
+public:
+  /// Room for n ≤ PairCache::kMaxPairs entries for the cache; valid until the next reserve().
+  PairCache::Entry *reserve(PairCache &cache, int n);
+  const PairCache::Entry *entries(const PairCache &cache) const { return data_.data() + cache.list; }
+  /// The cache lets its list go (its pair is apart or empty); compact() reclaims the place.
+  void release(PairCache &cache);
+  /// Packs the lists held by `caches` in their order; every other place is dropped.
+  void compact(std::span<PairCache> caches);
+  /// More dropped places than live ones (time to compact).
+  bool wasteful() const { return data_.size() > 2 * live_ + 4096; }
+  std::size_t size() const { return data_.size(); }
+  std::size_t live() const { return live_; }
+
+private:
+  std::vector<PairCache::Entry> data_, spare_;
+  std::size_t live_ = 0; ///< Σ room of the caches holding a place
 };
 
 /// Same output as detect_reference: exits early when GJK (warm-started from `cache`) proves the
 /// cores farther apart than r_A + r_B, else tests only the features inside the separating slab;
-/// reuses the cached proof or candidate lists while the relative motion allows.
+/// reuses the cached proof or candidate lists (kept in `lists`) while the relative motion allows.
 void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb, const DetectorOptions &opt,
-                 PairCache &cache, ContactBuffer &out);
+                 PairCache &cache, PairListStore &lists, ContactBuffer &out);
 
 /// The brute-force core intersection test used by detect_reference (cores given in a pair frame).
 bool cores_intersect_reference(const CoreView &a, const CoreView &b, const PairFrame &frame);

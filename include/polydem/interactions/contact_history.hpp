@@ -69,6 +69,7 @@ public:
 
 private:
   int find(const ContactKey &key) const;
+  mutable size_t cursor_ = 0; ///< find()'s last answer, where the next search starts
   std::vector<ContactKey> keys_;
   std::vector<ContactState> states_;
   std::vector<char> alive_;

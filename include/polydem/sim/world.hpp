@@ -319,7 +319,9 @@ private:
 
   std::vector<Pair> pairs_;
   std::vector<contact::PairCache> caches_;
-  std::vector<int> contact_offsets_; ///< CSR of the pairs' feature contacts in contacts_
+  std::vector<contact::PairCache> spare_caches_; ///< build_pairs' output buffer (swapped with caches_)
+  contact::PairListStore pair_lists_;            ///< the caches' feature-pair lists
+  std::vector<int> contact_offsets_;             ///< CSR of the pairs' feature contacts in contacts_
   std::vector<contact::FeatureContact> contacts_buf_;
   std::vector<interactions::PairResult> pair_results_;
   std::vector<std::array<int, 2>> wall_candidates_; ///< (particle, wall), sorted

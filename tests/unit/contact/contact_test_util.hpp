@@ -27,11 +27,17 @@ inline Detected detect_ref(const Body &a, const contact::Pose &pa, const Body &b
   return {out.status, buf};
 }
 
+/// One pair's fast-detector state: its cache and the store holding its lists.
+struct FastCache {
+  contact::PairCache cache;
+  contact::PairListStore lists;
+};
+
 inline Detected detect_fast(const Body &a, const contact::Pose &pa, const Body &b, const contact::Pose &pb,
-                            contact::PairCache &cache, contact::DetectorOptions opt = contact::DetectorOptions()) {
+                            FastCache &cache, contact::DetectorOptions opt = contact::DetectorOptions()) {
   std::vector<contact::FeatureContact> buf(contact::kMaxPairContacts);
   contact::ContactBuffer out{buf.data(), contact::kMaxPairContacts};
-  contact::detect_fast(a.view(), pa, b.view(), pb, opt, cache, out);
+  contact::detect_fast(a.view(), pa, b.view(), pb, opt, cache.cache, cache.lists, out);
   buf.resize(out.count);
   return {out.status, buf};
 }

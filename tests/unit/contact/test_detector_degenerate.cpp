@@ -24,7 +24,7 @@ Pose at(Vec3 x, Quat q = Quat::identity()) { return {x, q, 1}; }
 /// Reference result, checked against the fast detector (fresh and warm cache).
 Detected detect_both(const Body &a, const Pose &pa, const Body &b, const Pose &pb) {
   const Detected ref = detect_ref(a, pa, b, pb);
-  PairCache cache;
+  test::FastCache cache;
   for (int visit = 0; visit < 2; ++visit) {
     const Detected fast = test::detect_fast(a, pa, b, pb, cache);
     EXPECT_EQ(fast.status, ref.status);

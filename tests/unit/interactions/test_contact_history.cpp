@@ -81,6 +81,40 @@ TEST(ContactHistory, MatchesAMapModelOnRandomContactSequences) {
   }
 }
 
+TEST(ContactHistory, LookupsInAnyOrderFindWhatAFreshSearchFinds) {
+  // find() gallops from its last answer: ascending (the World's order), descending, random and
+  // missing keys must all give the stored state.
+  ContactHistory h;
+  std::map<ContactKey, ContactState> model;
+  std::mt19937 rng(11);
+  h.begin_step();
+  for (Gid a = 0; a < 400; ++a)
+    for (int f = 0; f < 3; ++f)
+      if (rng() % 2 == 0) {
+        const ContactKey k = key(a, a + 1 + static_cast<Gid>(rng() % 7), f, static_cast<int>(rng() % 5));
+        if (model.count(k)) continue;
+        const ContactState s{{Real(a), Real(f), 0}, static_cast<std::int64_t>(rng() % 1000)};
+        h.update(k, s);
+        model[k] = s;
+      }
+  h.end_step();
+  std::vector<ContactKey> queries;
+  for (const auto &[k, s] : model) queries.push_back(k);
+  for (Gid a = 0; a < 400; a += 3) queries.push_back(key(a, a + 9)); // never stored
+  std::sort(queries.begin(), queries.end());
+  std::vector<std::vector<ContactKey>> orders{queries, {queries.rbegin(), queries.rend()}, queries};
+  std::shuffle(orders[2].begin(), orders[2].end(), rng);
+  for (const auto &order : orders) {
+    h.begin_step();
+    for (const ContactKey &k : order) {
+      const auto it = model.find(k);
+      const ContactState s = h.state(k);
+      ASSERT_EQ(s.age, it == model.end() ? 0 : it->second.age);
+      ASSERT_EQ(s.tangential_force.x, it == model.end() ? 0 : it->second.tangential_force.x);
+    }
+  }
+}
+
 TEST(ContactHistory, RejectsBadKeysAndDoubleUpdates) {
   ContactHistory h;
   h.begin_step();
