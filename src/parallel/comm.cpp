@@ -9,6 +9,7 @@
 
 #include <climits>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "polydem/core/error.hpp"
@@ -201,42 +202,37 @@ std::vector<std::vector<std::byte>> Comm::exchange_bytes(const std::vector<std::
                      std::to_string(size_) + " (one list per destination rank, empty ones included)");
   const auto p = static_cast<std::size_t>(size_);
   const auto me = static_cast<std::size_t>(rank_);
-  std::vector<std::vector<std::byte>> in(p);
-  in[me].assign(out[me].begin(), out[me].end()); // to self: a plain copy
-  if (!handle_) return in;
-
   std::vector<std::int64_t> send_counts(p), recv_counts(p);
   for (std::size_t r = 0; r < p; ++r) send_counts[r] = r == me ? 0 : static_cast<std::int64_t>(out[r].size());
-  POLYDEM_MPI(MPI_Alltoall(send_counts.data(), 1, MPI_INT64_T, recv_counts.data(), 1, MPI_INT64_T, handle_->comm));
-  exchange_known(out, recv_counts, in);
+  if (handle_)
+    POLYDEM_MPI(MPI_Alltoall(send_counts.data(), 1, MPI_INT64_T, recv_counts.data(), 1, MPI_INT64_T, handle_->comm));
+  recv_counts[me] = static_cast<std::int64_t>(out[me].size());
+  std::vector<std::vector<std::byte>> in(p);
+  std::vector<std::span<std::byte>> spans;
+  for (std::size_t r = 0; r < p; ++r) {
+    in[r].resize(static_cast<std::size_t>(message_size(recv_counts[r], "receiving", static_cast<int>(r))));
+    spans.emplace_back(in[r]);
+  }
+  exchange_into(out, spans);
   return in;
 }
 
-std::vector<std::vector<std::byte>> Comm::exchange_bytes(const std::vector<std::span<const std::byte>> &out,
-                                                         std::span<const std::int64_t> in_bytes) const {
-  POLYDEM_VERIFY(out.size() == static_cast<std::size_t>(size_) && in_bytes.size() == static_cast<std::size_t>(size_),
-                 "Comm::exchange: out has " + std::to_string(out.size()) + " lists and the plan " +
-                     std::to_string(in_bytes.size()) + " counts, but the communicator has size " +
-                     std::to_string(size_));
-  const auto me = static_cast<std::size_t>(rank_);
-  std::vector<std::vector<std::byte>> in(out.size());
-  in[me].assign(out[me].begin(), out[me].end());
-  POLYDEM_VERIFY(in_bytes[me] == static_cast<std::int64_t>(out[me].size()),
-                 "Comm::exchange: the plan expects " + std::to_string(in_bytes[me]) +
-                     " bytes from this rank, it sends " + std::to_string(out[me].size()));
-  if (handle_) exchange_known(out, in_bytes, in);
-  return in;
-}
-
-void Comm::exchange_known(const std::vector<std::span<const std::byte>> &out, std::span<const std::int64_t> recv_counts,
-                          std::vector<std::vector<std::byte>> &in) const {
+void Comm::exchange_into(const std::vector<std::span<const std::byte>> &out,
+                         const std::vector<std::span<std::byte>> &in) const {
   const auto p = static_cast<std::size_t>(size_);
   const auto me = static_cast<std::size_t>(rank_);
+  POLYDEM_VERIFY(out.size() == p && in.size() == p,
+                 "Comm::exchange: out has " + std::to_string(out.size()) + " lists and the plan " +
+                     std::to_string(in.size()) + " counts, but the communicator has size " + std::to_string(size_));
+  POLYDEM_VERIFY(in[me].size() == out[me].size(), "Comm::exchange: the plan expects " + std::to_string(in[me].size()) +
+                                                      " bytes from this rank, it sends " +
+                                                      std::to_string(out[me].size()));
+  if (!out[me].empty()) std::memcpy(in[me].data(), out[me].data(), out[me].size()); // to self: a plain copy
+  if (!handle_) return;
   std::vector<MPI_Request> requests;
   for (std::size_t r = 0; r < p; ++r) {
-    if (r == me || recv_counts[r] == 0) continue;
-    const int n = message_size(recv_counts[r], "receiving", static_cast<int>(r));
-    in[r].resize(static_cast<std::size_t>(n));
+    if (r == me || in[r].empty()) continue;
+    const int n = message_size(static_cast<std::int64_t>(in[r].size()), "receiving", static_cast<int>(r));
     POLYDEM_MPI(MPI_Irecv(in[r].data(), n, MPI_BYTE, static_cast<int>(r), kExchangeTag, handle_->comm,
                           &requests.emplace_back()));
   }

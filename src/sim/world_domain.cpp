@@ -29,12 +29,6 @@ struct GhostInit {
   char big;
 };
 
-struct GhostState {
-  Vec3 x;
-  Quat q;
-  Vec3 v, omega;
-};
-
 struct ReturnKey {
   Gid target, partner, code;
 };
@@ -195,12 +189,14 @@ void World::exchange_ghosts() {
 
 void World::update_ghosts() {
   const parallel::Comm &c = opt_.comm;
-  std::vector<std::vector<GhostState>> out(c.size());
+  // Kept buffers: ~100 bytes per ghost each step, no allocation once the halo has settled.
+  std::vector<std::vector<GhostState>> &out = ghost_out_, &in = ghost_in_;
+  out.resize(c.size());
   for (int r = 0; r < c.size(); ++r) {
-    out[r].reserve(halo_send_[r].size());
+    out[r].clear();
     for (const int i : halo_send_[r]) out[r].push_back({store_.x[i], store_.q[i], store_.v[i], store_.omega[i]});
   }
-  const std::vector<std::vector<GhostState>> in = c.exchange(out, halo_recv_); // the plan: no collective
+  c.exchange(out, halo_recv_, in); // the plan: no collective
   int g = store_.n_owned();
   for (int r = 0; r < c.size(); ++r) {
     POLYDEM_VERIFY(static_cast<int>(in[r].size()) == halo_recv_[r],
@@ -250,14 +246,18 @@ void World::build_returns() {
 void World::exchange_returns() {
   const parallel::Comm &c = opt_.comm;
   if (remote_slots_.empty() && c.serial()) return;
-  std::vector<std::vector<Term>> out(c.size());
-  for (int r = 0; r < c.size(); ++r)
+  std::vector<std::vector<Term>> &out = return_out_, &in = return_in_; // kept, as the halo's
+  out.resize(c.size());
+  for (int r = 0; r < c.size(); ++r) {
+    out[r].clear();
     for (const auto [p, sign] : return_send_[r]) {
       const interactions::PairResult &res = pair_results_[p];
       out[r].push_back(sign > 0 ? Term{res.force_a, res.torque_a} : Term{-res.force_a, res.torque_b});
     }
+  }
+  c.exchange(out, return_recv_, in); // the plan: no collective
   size_t k = 0;
-  for (const auto &from : c.exchange(out, return_recv_)) // the plan: no collective
+  for (const auto &from : in)
     for (const Term &t : from) remote_terms_[k++] = t;
   POLYDEM_VERIFY(k == remote_slots_.size(),
                  fmt::format("contributions: {} arrived, {} expected", k, remote_slots_.size()));

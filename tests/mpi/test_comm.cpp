@@ -156,6 +156,7 @@ TEST(CommMPITest, PlannedExchangeNeedsNoCountsAndDeliversTheSame) {
   const Comm c = Comm::world();
   const int p = c.size(), me = c.rank();
   std::mt19937_64 rng(7);
+  std::vector<std::vector<std::int64_t>> planned;
   for (int t = 0; t < 20; ++t) {
     std::vector<std::vector<int>> counts(p, std::vector<int>(p));
     for (auto &row : counts)
@@ -165,8 +166,8 @@ TEST(CommMPITest, PlannedExchangeNeedsNoCountsAndDeliversTheSame) {
       for (int k = 0; k < counts[me][to]; ++k) out[to].push_back(tag_value(t, me, to, k));
     std::vector<int> plan(p);
     for (int from = 0; from < p; ++from) plan[from] = counts[from][me];
-    const std::vector<std::vector<std::int64_t>> planned = c.exchange(out, plan), counted = c.exchange(out);
-    EXPECT_EQ(planned, counted) << "trial " << t;
+    c.exchange(out, plan, planned); // into the buffers of the trial before
+    EXPECT_EQ(planned, c.exchange(out)) << "trial " << t;
   }
 }
 
@@ -216,6 +217,8 @@ TEST(CommMPITest, ExchangeOfAStruct) {
 TEST(CommMPITest, ExchangeNeedsOneListPerRank) {
   const Comm c = Comm::world(); // every rank passes the wrong size: all throw before any MPI call
   EXPECT_THROW(c.exchange(std::vector<std::vector<int>>(c.size() + 1)), Error);
+  std::vector<std::vector<int>> in;
+  EXPECT_THROW(c.exchange(std::vector<std::vector<int>>(c.size()), std::vector<int>(c.size() + 1), in), Error);
 }
 
 } // namespace

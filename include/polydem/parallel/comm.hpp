@@ -78,12 +78,21 @@ public:
   }
   /// exchange() following a plan: in_counts[r] items arrive from rank r (known from an earlier
   /// exchange, e.g. the halo built at the last rebuild). No collective at all: point to point only.
+  /// Into `in`, whose lists keep their capacity from call to call: a per-step exchange allocates
+  /// nothing once the sizes have settled.
   template <class T>
-  std::vector<std::vector<T>> exchange(const std::vector<std::vector<T>> &out, std::span<const int> in_counts) const {
-    std::vector<std::int64_t> bytes(in_counts.size());
-    for (std::size_t r = 0; r < in_counts.size(); ++r)
-      bytes[r] = std::int64_t{in_counts[r]} * static_cast<std::int64_t>(sizeof(T));
-    return exchange_with(out, [&](const auto &o) { return exchange_bytes(o, bytes); });
+  void exchange(const std::vector<std::vector<T>> &out, std::span<const int> in_counts,
+                std::vector<std::vector<T>> &in) const {
+    static_assert(std::is_trivially_copyable_v<T>);
+    std::vector<std::span<const std::byte>> o;
+    for (const auto &v : out) o.push_back(std::as_bytes(std::span<const T>(v)));
+    in.resize(in_counts.size());
+    std::vector<std::span<std::byte>> i;
+    for (std::size_t r = 0; r < in_counts.size(); ++r) {
+      in[r].resize(static_cast<std::size_t>(in_counts[r]));
+      i.push_back(std::as_writable_bytes(std::span<T>(in[r])));
+    }
+    exchange_into(o, i);
   }
 
 private:
@@ -109,10 +118,10 @@ private:
   void broadcast_bytes(std::vector<std::byte> &b, int root) const;
   std::vector<std::byte> allgather_bytes(std::span<const std::byte> mine) const;
   std::vector<std::vector<std::byte>> exchange_bytes(const std::vector<std::span<const std::byte>> &out) const;
-  std::vector<std::vector<std::byte>> exchange_bytes(const std::vector<std::span<const std::byte>> &out,
-                                                     std::span<const std::int64_t> in_bytes) const;
-  void exchange_known(const std::vector<std::span<const std::byte>> &out, std::span<const std::int64_t> recv_counts,
-                      std::vector<std::vector<std::byte>> &in) const;
+  /// out[r] to rank r, in[r] (sized by the caller) from rank r, one list per rank each; point to
+  /// point only.
+  void exchange_into(const std::vector<std::span<const std::byte>> &out,
+                     const std::vector<std::span<std::byte>> &in) const;
 
   struct Handle;
   std::shared_ptr<const Handle> handle_; ///< null when serial

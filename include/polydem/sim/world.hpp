@@ -248,6 +248,12 @@ private:
   struct Term {
     Vec3 force, torque;
   };
+  /// A ghost's moving state, sent by its owner each step.
+  struct GhostState {
+    Vec3 x;
+    Quat q;
+    Vec3 v, omega;
+  };
   void integrate_first_half();
   void integrate_second_half();
   bool needs_rebuild() const;
@@ -307,6 +313,9 @@ private:
   std::vector<std::vector<std::array<int, 2>>> return_send_; ///< per rank: (pair, +1 as A / −1 as B)
   std::vector<int> return_recv_;                             ///< per rank: the contributions it sends each step
   std::vector<Term> remote_terms_; ///< received this step, in the order of the last build_returns()
+  // The per-step exchanges' buffers, kept from step to step (by destination / source rank).
+  std::vector<std::vector<GhostState>> ghost_out_, ghost_in_;
+  std::vector<std::vector<Term>> return_out_, return_in_;
   struct RemoteSlot {
     int particle;
     Gid partner, code;
