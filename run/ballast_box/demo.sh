@@ -7,8 +7,21 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 polydem=build/src/app/polydem
 out=out/demo/ballast
-echo "== polydem run run/ballast_box/demo.toml: pack the bed (packing.h5), then load it"
-"$polydem" run run/ballast_box/demo.toml -o "$out"
+# On up to 4 cores (POLYDEM_RANKS to choose): the results are the same bit for bit on any number
+# of ranks, only sooner. One rank when mpiexec cannot start them here.
+if [[ $(id -u) -eq 0 ]]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
+ranks=${POLYDEM_RANKS:-$(($(nproc) < 4 ? $(nproc) : 4))}
+launch=("$polydem")
+if ((ranks > 1)); then
+  if mpiexec -n "$ranks" true >/dev/null 2>&1; then
+    launch=(mpiexec -n "$ranks" "$polydem")
+  else
+    echo "(mpiexec cannot start $ranks ranks here: running on one)"
+    ranks=1
+  fi
+fi
+echo "== polydem run run/ballast_box/demo.toml on $ranks rank(s): pack the bed (packing.h5), then load it"
+"${launch[@]}" run run/ballast_box/demo.toml -o "$out"
 echo
 echo "== per-cycle results ($out/cycles.csv)"
 cat "$out/cycles.csv"
