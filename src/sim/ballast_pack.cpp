@@ -15,6 +15,7 @@
 #include "polydem/core/timer.hpp"
 #include "polydem/scenario/ballast_stones.hpp"
 #include "polydem/scenario/column.hpp"
+#include "run_report.hpp"
 
 namespace polydem::sim::detail {
 
@@ -49,6 +50,7 @@ Calm deposit(World &w, const io::RunConfig &cfg, Real min_time, Real max_time, c
   Stopwatch wall;
   double next_line = 0;
   const Real t_start = w.time();
+  const std::int64_t first_step = w.steps();
   for (;;) {
     for (std::int64_t k = 0; k < check; ++k) w.step();
     const Calm c = calm_of(w);
@@ -63,6 +65,7 @@ Calm deposit(World &w, const io::RunConfig &cfg, Real min_time, Real max_time, c
       log.line(fmt::format("pack {:8s} quasi-static at t = {:.4f} s: max speed {:.3e} < {:g} m/s, KE/stone {:.3e} < "
                            "{:g} J",
                            stage, t, c.max_speed, p.max_speed, c.ke, p.max_ke));
+      print_phase_table(log, w, first_step, 0, wall.elapsed()); // where the stage's time went (collective)
       return c;
     }
     POLYDEM_VERIFY(t < max_time,

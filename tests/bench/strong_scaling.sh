@@ -31,7 +31,7 @@ run_case() {
     mpiexec -n "$p" --oversubscribe "$polydem" run "$deck" --packing "$pack" -o "$dir" \
       --set load.ramp=0.0005 --set load.settle=0.0005 --set load.duration="$window" "$@" >/dev/null
     local per_step
-    per_step=$(awk '/^  total /{print $NF}' "$dir/log.txt")
+    per_step=$(awk '/^  total /{print $NF}' "$dir/log.txt" | tail -1)
     [[ -z $base ]] && base=$per_step
     local halo
     halo=$(grep -o 'per step .*' "$dir/log.txt" || echo "-")
