@@ -11,6 +11,10 @@ out=out/demo/ballast
 # of ranks, only sooner. One rank when mpiexec cannot start them here.
 if [[ $(id -u) -eq 0 ]]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
 ranks=${POLYDEM_RANKS:-$(($(nproc) < 4 ? $(nproc) : 4))}
+if ! [[ $ranks =~ ^[1-9][0-9]*$ ]]; then
+  echo "demo.sh: POLYDEM_RANKS = '$ranks': expected a whole number of ranks, 1 or more" >&2
+  exit 1
+fi
 launch=("$polydem")
 if ((ranks > 1)); then
   if mpiexec -n "$ranks" true >/dev/null 2>&1; then

@@ -93,7 +93,7 @@ void World::build_pairs() {
   // Carry each surviving pair's narrow-phase cache over, matched by its key.
   std::vector<PairKey> keys;
   std::vector<Pair> pairs;
-  // Into the spare buffer, swapped in at the end: ~1 kB per pair, no fresh pages once sizes settle.
+  // Into the spare buffer, swapped in at the end: no fresh pages once the sizes have settled.
   std::vector<contact::PairCache> &caches = spare_caches_;
   caches.clear();
   keys.reserve(found.size());
