@@ -83,7 +83,7 @@ long NarrowphaseWorkload::step_fast(int visit) {
   const contact::DetectorOptions opt;
   for (Pair &p : pairs_) {
     contact::ContactBuffer out{buffer_.data(), contact::kMaxPairContacts};
-    contact::detect_fast(views_[p.a], p.pa, views_[p.b], p.pb[visit], opt, p.cache, lists_, out);
+    contact::detect_fast(views_[p.a], p.pa, views_[p.b], p.pb[visit], opt, p.cache, lists_, out, 0);
     found += out.count;
   }
   return found;

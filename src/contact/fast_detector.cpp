@@ -7,7 +7,9 @@
 // (pair_lists.hpp) and cached with the relative pose: while every point of B has moved by less
 // than the skin relative to A, a pair within reach now was within reach + skin then, so the lists
 // still hold every pair that can touch (and the cores cannot have met: the slack is also capped
-// by the core distance lower bound).
+// by the core distance lower bound). An apart pair also arms a limit on the caller's travel clock
+// (world-frame motion bounds of both bodies, detector.hpp): the distance between two sets shrinks
+// by no more than their points move, so proven_apart holds the proof without the relative pose.
 
 #include <algorithm>
 #include <limits>
@@ -71,7 +73,7 @@ void run_tests(const detail::PairContext &ctx, const detail::FeatureList &la, co
 } // namespace
 
 void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb, const DetectorOptions &opt,
-                 PairCache &cache, PairListStore &lists, ContactBuffer &out) {
+                 PairCache &cache, PairListStore &lists, ContactBuffer &out, Real travel) {
   out.count = 0;
   out.status = DetectStatus::Ok;
   const detail::PairContext ctx = detail::make_context(a, pa, b, pb, opt);
@@ -82,7 +84,10 @@ void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pos
     const detail::ListMotion m =
         motion_bound(cache, fr, fr.sa * a.core_radius, fr.sb * b.core_radius, ctx.reach, margin);
     if (m.moved_b - margin < cache.slack) {
-      if (cache.state == PairCache::State::Near) detail::run_pair_lists(ctx, cache, lists.entries(cache), m, out);
+      if (cache.state == PairCache::State::Near)
+        detail::run_pair_lists(ctx, cache, lists.entries(cache), m, out);
+      else // the gap is above reach + 2 margin + (slack - moved): what the clock may still use
+        cache.travel_limit = travel + (cache.slack - m.moved_b);
       return;
     }
   }
@@ -101,6 +106,7 @@ void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pos
   if (g.gap >= ctx.reach + margin) {
     cache.state = PairCache::State::Apart;
     cache.slack = g.gap - ctx.reach - 2 * margin;
+    cache.travel_limit = travel + cache.slack;
     lists.release(cache);
     return;
   }

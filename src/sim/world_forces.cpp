@@ -35,11 +35,17 @@ void World::narrow_phase() {
   contacts_buf_.clear();
   contact_offsets_.assign(1, 0);
   if (pair_lists_.wasteful()) pair_lists_.compact(caches_);
+  advance_travel();
   const size_t n_pairs = pairs_.size();
   for (size_t p = 0; p < n_pairs; ++p) {
     // The caches are too many for the CPU caches: ask for the next pairs' ahead of time.
     if (p + 16 < n_pairs) __builtin_prefetch(&caches_[p + 16]);
     const auto [a, b, dk] = pairs_[p];
+    const Real travel = travel_[a] + travel_[b];
+    if (!opt_.reference_detector && contact::proven_apart(caches_[p], travel)) {
+      contact_offsets_.push_back(static_cast<int>(contacts_buf_.size()));
+      continue;
+    }
     // B relative to A from unshifted coordinates plus the integer image offset (DESIGN.md §4).
     const contact::Pose pa{{0, 0, 0}, store_.q[a], store_.scale[a]};
     const contact::Pose pb{(store_.x[b] - store_.x[a]) + opt_.box.shift(dk), store_.q[b], store_.scale[b]};
@@ -47,7 +53,7 @@ void World::narrow_phase() {
     if (opt_.reference_detector)
       contact::detect_reference(va, pa, vb, pb, detector_, buf);
     else
-      contact::detect_fast(va, pa, vb, pb, detector_, caches_[p], pair_lists_, buf);
+      contact::detect_fast(va, pa, vb, pb, detector_, caches_[p], pair_lists_, buf, travel);
     if (buf.status == contact::DetectStatus::CoresIntersect)
       throw Unstable(fmt::format("unstable at step {} (t = {:.6g} s): the cores of particles gid {} and {} "
                                  "intersect (overlap beyond both dilation radii); reduce the time step",

@@ -1,7 +1,9 @@
 // The World's neighbour phase: wrap, periodic images, Verlet list, pair list in gid order, the
-// per-particle canonical summation order, and the narrow-phase caches carried over by gid.
+// per-particle canonical summation order, the narrow-phase caches carried over by gid, and the
+// bodies' travel clocks (restarted at each build, advanced each step).
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -63,6 +65,29 @@ void World::rebuild() {
   x_at_build_.assign(store_.x.begin(), store_.x.begin() + store_.n_owned());
   wall_at_build_.clear();
   for (const WallInit &w : walls_) wall_at_build_.push_back(w.plane.point);
+  restart_travel();
+}
+
+void World::restart_travel() {
+  travel_.assign(store_.size(), 0);
+  travel_radius_.resize(store_.size());
+  for (int i = 0; i < store_.size(); ++i)
+    travel_radius_[i] = store_.scale[i] * shapes_[store_.shape[i]]->view.core_radius;
+  travel_x_.assign(store_.x.begin(), store_.x.end());
+  travel_q_.assign(store_.q.begin(), store_.q.end());
+}
+
+void World::advance_travel() {
+  POLYDEM_VERIFY(travel_.size() == static_cast<size_t>(store_.size()),
+                 "World: the bodies changed without a neighbour-list rebuild");
+  for (int i = 0; i < store_.size(); ++i) {
+    // A core point at r from the centre moves by |Δx| + |R(Δq) r − r| ≤ |Δx| + 2 |r| |vec(Δq)|.
+    const Quat d = store_.q[i] * conj(travel_q_[i]);
+    travel_[i] +=
+        norm(store_.x[i] - travel_x_[i]) + 2 * travel_radius_[i] * std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    travel_x_[i] = store_.x[i];
+    travel_q_[i] = store_.q[i];
+  }
 }
 
 namespace {
@@ -105,6 +130,7 @@ void World::build_pairs() {
                    fmt::format("pair ({}, {}) found twice: the periodic box is too small", key[0], key[1]));
     while (old < pair_keys_.size() && pair_keys_[old] < key) ++old;
     caches.push_back(old < pair_keys_.size() && pair_keys_[old] == key ? caches_[old] : contact::PairCache{});
+    caches.back().travel_limit = 0; // the travel clocks restart with the build
     keys.push_back(key);
     pairs.push_back(p);
   }

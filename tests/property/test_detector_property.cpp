@@ -95,7 +95,7 @@ TEST(DetectorProperty, PairsSharingOneListStoreEqualTheReferenceStepAfterStep) {
         caches[s] = contact::PairCache{};
       }
       contact::ContactBuffer out{buf.data(), contact::kMaxPairContacts};
-      contact::detect_fast(a.view(), pp.pa, b.view(), pp.pb, contact::DetectorOptions(), caches[s], lists, out);
+      contact::detect_fast(a.view(), pp.pa, b.view(), pp.pb, contact::DetectorOptions(), caches[s], lists, out, 0);
       const Detected fast{out.status, {buf.begin(), buf.begin() + out.count}};
       const std::string diff = compare(detect_ref(a, pp.pa, b, pp.pb), fast);
       if (!diff.empty() && ++failures <= 10) ADD_FAILURE() << "pair " << s << " step " << step << ": " << diff;
@@ -122,6 +122,75 @@ TEST(DetectorProperty, PairsSharingOneListStoreEqualTheReferenceStepAfterStep) {
   EXPECT_GT(most_listed, kPairs / 20); // the pairs really were near
   lists.compact(caches);
   EXPECT_EQ(lists.size(), lists.live()); // compact keeps exactly the held places
+}
+
+TEST(DetectorProperty, TravelClockSkipsOnlyPairsTheReferenceFindsApart) {
+  // As the World uses it: each body's clock grows by a bound on how far its core points moved;
+  // a pair whose cache proves it apart at the sum of both clocks is not looked at, and the
+  // reference must find no contact there; every other visit equals the reference. The pairs start
+  // apart and close in, so proofs run out and apart pairs come to touch.
+  const auto bodies = property_bodies();
+  Rng rng(11);
+  constexpr int kPairs = 400, kSteps = 80;
+  std::vector<PosePair> pairs;
+  for (int s = 0; s < kPairs; ++s) {
+    // Drawn, then moved apart along the centre line until no contact, plus up to 3 % of B's size.
+    PosePair pp = random_pose_pair(bodies, rng);
+    const Real size = pp.pb.scale * bodies[pp.body_b].shape.bounding_radius;
+    const Vec3 away = (pp.pb.x - pp.pa.x) / std::max(norm(pp.pb.x - pp.pa.x), Real(1e-12));
+    while (!detect_ref(bodies[pp.body_a], pp.pa, bodies[pp.body_b], pp.pb).contacts.empty())
+      pp.pb.x += (Real(0.01) * size) * away;
+    pp.pb.x += (bench::uniform(rng, 0, 0.03) * size) * away;
+    pairs.push_back(pp);
+  }
+  std::vector<contact::PairCache> caches(kPairs);
+  std::vector<Real> clock_a(kPairs, 0), clock_b(kPairs, 0);
+  std::vector<int> skipped_at(kPairs, -1);
+  contact::PairListStore lists;
+  std::vector<contact::FeatureContact> buf(contact::kMaxPairContacts);
+  int failures = 0, skips = 0, apart_visits = 0, touched_after_skip = 0;
+  const auto moved = [](const contact::Pose &from, const contact::Pose &to, const Body &body) {
+    const Quat d = to.q * conj(from.q);
+    return norm(to.x - from.x) + 2 * to.scale * body.view().core_radius * std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  };
+  for (int step = 0; step < kSteps; ++step) {
+    for (int s = 0; s < kPairs; ++s) {
+      PosePair &pp = pairs[s];
+      const Body &a = bodies[pp.body_a], &b = bodies[pp.body_b];
+      const Real size = pp.pb.scale * b.shape.bounding_radius;
+      contact::Pose pa = bench::nudge(pp.pa, pp.pa.scale * a.shape.bounding_radius, 2e-4, rng);
+      contact::Pose pb = bench::nudge(pp.pb, size, 2e-4, rng);
+      const Vec3 towards_a = pa.x - pb.x;
+      pb.x += (Real(6e-4) * size / std::max(norm(towards_a), Real(1e-12))) * towards_a;
+      clock_a[s] += moved(pp.pa, pa, a);
+      clock_b[s] += moved(pp.pb, pb, b);
+      pp.pa = pa;
+      pp.pb = pb;
+      const Real travel = clock_a[s] + clock_b[s];
+      const Detected ref = detect_ref(a, pp.pa, b, pp.pb);
+      apart_visits += caches[s].state == contact::PairCache::State::Apart;
+      if (contact::proven_apart(caches[s], travel)) {
+        ++skips;
+        skipped_at[s] = step;
+        if ((ref.status != contact::DetectStatus::Ok || !ref.contacts.empty()) && ++failures <= 10)
+          ADD_FAILURE() << "pair " << s << " step " << step << ": skipped, but the reference finds "
+                        << ref.contacts.size() << " contacts";
+        continue;
+      }
+      contact::ContactBuffer out{buf.data(), contact::kMaxPairContacts};
+      contact::detect_fast(a.view(), pp.pa, b.view(), pp.pb, contact::DetectorOptions(), caches[s], lists, out, travel);
+      const Detected fast{out.status, {buf.begin(), buf.begin() + out.count}};
+      const std::string diff = compare(ref, fast);
+      if (!diff.empty() && ++failures <= 10) ADD_FAILURE() << "pair " << s << " step " << step << ": " << diff;
+      touched_after_skip += skipped_at[s] >= 0 && !ref.contacts.empty();
+      if (!ref.contacts.empty()) skipped_at[s] = -1;
+    }
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_GT(skips, apart_visits / 2);        // the clock really spares visits
+  EXPECT_GT(touched_after_skip, kPairs / 4); // and pairs skipped while apart came to touch later
+  std::printf("  %d of %d visits to apart pairs skipped; %d times a pair touched after a skip\n", skips, apart_visits,
+              touched_after_skip);
 }
 
 } // namespace

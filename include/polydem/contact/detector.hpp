@@ -60,6 +60,9 @@ struct PairCache {
   Quat ref_q{1, 0, 0, 0};            ///< relative pose (B in A's frame) when the state was set
   Vec3 ref_t{0, 0, 0};
   Real ref_t_norm = 0;
+  /// Apart holds, without a look at the poses, while the caller's travel clock reads less
+  /// (proven_apart); 0 when not armed.
+  Real travel_limit = 0;
   GjkCache gjk;
 };
 
@@ -89,8 +92,19 @@ private:
 /// Same output as detect_reference: exits early when GJK (warm-started from `cache`) proves the
 /// cores farther apart than r_A + r_B, else tests only the features inside the separating slab;
 /// reuses the cached proof or candidate lists (kept in `lists`) while the relative motion allows.
+/// `travel` is the caller's travel clock for the pair: a number that grows between two visits by
+/// at least how far any core point of A moved plus how far any core point of B moved, in the world
+/// frame (m). A pair found apart arms `cache.travel_limit` from it, for proven_apart. A caller that
+/// never asks proven_apart may pass 0.
 void detect_fast(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb, const DetectorOptions &opt,
-                 PairCache &cache, PairListStore &lists, ContactBuffer &out);
+                 PairCache &cache, PairListStore &lists, ContactBuffer &out, Real travel);
+
+/// True when the cache proves the pair still apart (no feature contact, cores disjoint) at the
+/// travel clock's reading `travel` (see detect_fast): detect_fast would return no contact. The
+/// gap can shrink by no more than both bodies' points moved, so this costs no pose at all.
+inline bool proven_apart(const PairCache &cache, Real travel) {
+  return cache.state == PairCache::State::Apart && travel < cache.travel_limit;
+}
 
 /// The brute-force core intersection test used by detect_reference (cores given in a pair frame).
 bool cores_intersect_reference(const CoreView &a, const CoreView &b, const PairFrame &frame);

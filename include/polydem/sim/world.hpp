@@ -284,6 +284,8 @@ private:
   Gid computing_body(Gid a, Gid b) const; ///< whose owner computes pair (a, b) (a < b; a < 0: a wall)
   bool is_big_gid(Gid g) const;
   contact::Pose pose(int i) const;
+  void restart_travel();
+  void advance_travel();
   interactions::PairSetup pair_setup(int a, int b) const;
   interactions::PairSetup wall_setup(int i, int w) const;
   std::string overlap_diagnostic(int pair, int wall) const;
@@ -301,6 +303,12 @@ private:
   particles::ParticleStore store_;
   neighbor::VerletList verlet_;
   std::vector<Vec3> x_at_build_, wall_at_build_;
+  // Per store entry (owned and ghosts), restarted at each rebuild: the travel clock Σ |Δx| +
+  // 2 R |vec(Δq)| over the steps (R its scaled core radius: a bound on how far its core points
+  // moved, for contact::proven_apart) and the pose it last counted from.
+  std::vector<Real> travel_, travel_radius_;
+  std::vector<Vec3> travel_x_;
+  std::vector<Quat> travel_q_;
   std::vector<int> ghost_owner_; ///< per ghost: the owned index it images, or its own index (another rank's body)
   std::vector<int> ghost_rank_;  ///< per ghost: the rank owning its body
   domain::CellGrid grid_;

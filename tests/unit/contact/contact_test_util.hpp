@@ -37,7 +37,7 @@ inline Detected detect_fast(const Body &a, const contact::Pose &pa, const Body &
                             FastCache &cache, contact::DetectorOptions opt = contact::DetectorOptions()) {
   std::vector<contact::FeatureContact> buf(contact::kMaxPairContacts);
   contact::ContactBuffer out{buf.data(), contact::kMaxPairContacts};
-  contact::detect_fast(a.view(), pa, b.view(), pb, opt, cache.cache, cache.lists, out);
+  contact::detect_fast(a.view(), pa, b.view(), pb, opt, cache.cache, cache.lists, out, 0);
   buf.resize(out.count);
   return {out.status, buf};
 }
