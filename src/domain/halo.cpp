@@ -43,10 +43,11 @@ void halo_targets(const CellGrid &grid, std::span<const int> owner, int cell, in
       for (int ix = 0; ix < m[0]; ++ix) {
         const Target t{owner[grid.index({w[0][ix], w[1][iy], w[2][iz]})], Image{k[0][ix], k[1][iy], k[2][iz]}};
         if (t.rank == me && t.k == Image{0, 0, 0}) continue;
-        out.push_back(t);
+        // Few distinct targets, many repeats (a row of cells across a boundary): keep them unique
+        // as they come rather than sort the 125 of a stencil.
+        if (std::find(out.begin(), out.end(), t) == out.end()) out.push_back(t);
       }
   std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
 } // namespace polydem::domain

@@ -33,6 +33,7 @@ namespace {
 /// "file:line:col"; a value that came from `--set key=value` is located by that override.
 std::string location(const std::string &file, const toml::source_region &r) {
   if (r.path && r.path->rfind("--set ", 0) == 0) return *r.path;
+  if (r.begin.line == 0) return file + " (a table only a --set names)"; // made by Deck's overrides
   return fmt::format("{}:{}:{}", file, r.begin.line, r.begin.column);
 }
 
@@ -299,23 +300,30 @@ Deck::Deck(const std::string &file, const std::vector<std::string> &overrides)
     const auto eq = o.find('=');
     POLYDEM_VERIFY(eq != std::string::npos && eq > 0, fmt::format("--set {}: expected key=value", o));
     const std::string key = o.substr(0, eq);
-    toml::table *parent = tree_.get();
-    std::string_view rest = key;
-    for (auto dot = rest.find('.'); dot != std::string_view::npos; dot = rest.find('.')) {
-      toml::node *child = parent->get(rest.substr(0, dot));
-      POLYDEM_VERIFY(child && child->is_table(),
-                     fmt::format("--set {}: no table '{}' in {}", o, rest.substr(0, dot), file));
-      parent = child->as_table();
-      rest.remove_prefix(dot + 1);
-    }
-    POLYDEM_VERIFY(parent->contains(rest), fmt::format("--set {}: no key '{}' in {}", o, key, file));
     toml::table parsed;
     try {
       parsed = toml::parse("v = " + o.substr(eq + 1), "--set " + o);
     } catch (const toml::parse_error &e) {
       throw Error(fmt::format("--set {}: the value is not valid TOML ({})", o, e.description()));
     }
-    parent->insert_or_assign(rest, std::move(*parsed.get("v")));
+    // A key or table the deck leaves out (to its default) is added; it carries the --set as its
+    // source, so a misspelt one is reported by the table's unknown-key check naming the --set.
+    const toml::source_region from = parsed.get("v")->source();
+    toml::table *parent = tree_.get();
+    std::string_view rest = key;
+    for (auto dot = rest.find('.'); dot != std::string_view::npos; dot = rest.find('.')) {
+      const std::string_view name = rest.substr(0, dot);
+      if (!parent->contains(name)) parent->insert(toml::key(name, from), toml::table{});
+      toml::node *child = parent->get(name);
+      POLYDEM_VERIFY(child->is_table(), fmt::format("--set {}: '{}' in {} is not a table", o, name, file));
+      parent = child->as_table();
+      rest.remove_prefix(dot + 1);
+    }
+    POLYDEM_VERIFY(!rest.empty(), fmt::format("--set {}: expected a key after the last dot", o));
+    POLYDEM_VERIFY(!parent->contains(rest) || !parent->get(rest)->is_table(),
+                   fmt::format("--set {}: '{}' is a table in {}; set one of its keys", o, key, file));
+    parent->erase(rest);
+    parent->insert(toml::key(rest, from), std::move(*parsed.get("v")));
   }
 }
 

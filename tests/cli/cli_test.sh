@@ -383,6 +383,11 @@ case_run_set_override() {
   grep -Eq '^dt = 2\.5e-07$' b/log.txt || fail "resolved deck lacks the overridden dt (shortest form)"
   expect_error "--set time.dt=-1" run deck.toml --set time.dt=-1 -o "$work/c"
   expect_nothing_written "$work/c"
+  # A key (and table) the deck leaves out is added; a misspelt one is named with the valid ones.
+  expect_ok run deck.toml --set parallel.rebalance_every=100 -o "$work/d"
+  grep -Pzq '\[parallel\]\nrebalance_every = 100\n' d/log.txt || fail "resolved deck lacks the added [parallel] key"
+  expect_error "--set time.dtt=1e-6: time.dtt: unknown key; valid keys here: " run deck.toml --set time.dtt=1e-6 -o "$work/e"
+  expect_nothing_written "$work/e"
 }
 
 case_run_unstable() {

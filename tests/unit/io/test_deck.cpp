@@ -105,11 +105,44 @@ TEST_F(DeckTest, SyntaxErrorsAndOverrides) {
   Deck deck(file, {"material.ballast.G=30e9", "steps=7"});
   EXPECT_EQ(deck.root().table("material").table("ballast").real("G", positive()), 30e9);
   EXPECT_EQ(deck.root().integer("steps", 1, 100), 7);
-  EXPECT_NE(error_of([&] { Deck d(file, {"material.ballast.mu=0.3"}); }).find("no key 'material.ballast.mu'"),
+  EXPECT_NE(error_of([&] { Deck d(file, {"steps.x=1"}); }).find("'steps' in " + file + " is not a table"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { Deck d(file, {"material.ballast=1"}); }).find("is a table"), std::string::npos);
+  EXPECT_NE(error_of([&] { Deck d(file, {"material.=1"}); }).find("expected a key after the last dot"),
             std::string::npos);
   EXPECT_NE(error_of([&] { Deck d(file, {"steps"}); }).find("expected key=value"), std::string::npos);
   EXPECT_NE(error_of([&] { Deck d(file, {"steps=[1,"}); }).find("not valid TOML"), std::string::npos);
   EXPECT_NE(error_of([&] { Deck d("/nonexistent/deck.toml"); }).find("/nonexistent/deck.toml"), std::string::npos);
+}
+
+TEST_F(DeckTest, OverridesAddKeysAndTablesTheDeckLeavesToTheirDefaults) {
+  const std::string file = write(kDeck);
+  Deck deck(file, {"material.ballast.poisson=0.25", "parallel.rebalance_every=100", "end_time=2.0"});
+  DeckTable root = deck.root();
+  EXPECT_EQ(root.real_or("end_time", 1.0, positive("s")), 2.0);
+  EXPECT_EQ(root.table("parallel").integer_or("rebalance_every", 1000, 1, 1000000), 100);
+  DeckTable ballast = root.table("material").table("ballast");
+  EXPECT_EQ(ballast.real_or("poisson", 0.3, positive()), 0.25);
+  // A misspelt key is added too, and the table's check names the --set that brought it.
+  Deck typo(file, {"material.ballast.densty=2700"});
+  DeckTable b = typo.root().table("material").table("ballast");
+  for (const char *k : {"density", "G"}) b.real(k, positive());
+  b.string("name", {"granite"});
+  const std::string msg = error_of([&] { b.finish(); });
+  EXPECT_NE(msg.find("--set material.ballast.densty=2700: material.ballast.densty: unknown key; valid keys here: G, "
+                     "density, name"),
+            std::string::npos)
+      << msg;
+  // A key missing from a table only a --set made names that.
+  Deck made(file, {"extra.x=1"});
+  DeckTable extra = made.root().table("extra");
+  EXPECT_NE(
+      error_of([&] { extra.real("y", positive()); }).find(file + " (a table only a --set names): extra.y: missing key"),
+      std::string::npos);
+  // The resolved text holds the added keys and reads back to itself.
+  const std::string text = deck.resolved();
+  EXPECT_NE(text.find("[parallel]\nrebalance_every = 100"), std::string::npos) << text;
+  EXPECT_EQ(Deck(DeckText{"ckpt.h5 (deck)", text}).resolved(), text);
 }
 
 } // namespace
