@@ -23,19 +23,37 @@ namespace {
 
 struct Calm {
   Real max_speed = 0, ke = 0; ///< m/s, J per stone
+  std::int64_t above = 0;     ///< stones at or above the speed threshold
+  Gid fastest = -1;           ///< the fastest stone (the lowest gid among equals) and where it is
+  Vec3 at{0, 0, 0};
 };
 
 /// (collective)
-Calm calm_of(const World &w) {
+Calm calm_of(const World &w, Real speed_threshold) {
+  struct Fastest {
+    Real speed;
+    Gid gid;
+    Vec3 x;
+  };
   Calm c;
   const particles::ParticleStore &s = w.store();
   std::int64_t n = 0;
+  Fastest mine{-1, -1, {0, 0, 0}};
   for (int i = 0; i < s.n_owned(); ++i) {
     if (integration::motion_of(s.flags[i]) != integration::Motion::Free) continue;
-    c.max_speed = std::max(c.max_speed, norm(s.v[i]));
+    const Real v = norm(s.v[i]);
+    if (v > mine.speed || (v == mine.speed && s.gid[i] < mine.gid)) mine = {v, s.gid[i], s.x[i]};
+    c.above += v >= speed_threshold;
     ++n;
   }
-  c.max_speed = w.comm().max(c.max_speed);
+  const std::vector<Fastest> all = w.comm().allgather<Fastest>(std::span<const Fastest>(&mine, 1));
+  const Fastest best = *std::min_element(all.begin(), all.end(), [](const Fastest &a, const Fastest &b) {
+    return a.speed != b.speed ? a.speed > b.speed : a.gid < b.gid;
+  });
+  c.max_speed = std::max(best.speed, Real(0));
+  c.fastest = best.gid;
+  c.at = best.x;
+  c.above = w.comm().sum(c.above);
   n = w.comm().sum(n);
   c.ke = (w.kinetic_translational() + w.kinetic_rotational()) / static_cast<Real>(std::max<std::int64_t>(n, 1));
   return c;
@@ -53,7 +71,7 @@ Calm deposit(World &w, const io::RunConfig &cfg, Real min_time, Real max_time, c
   const std::int64_t first_step = w.steps();
   for (;;) {
     for (std::int64_t k = 0; k < check; ++k) w.step();
-    const Calm c = calm_of(w);
+    const Calm c = calm_of(w, p.max_speed);
     const Real t = w.time() - t_start;
     if (w.comm().any(w.comm().root() && wall.elapsed() >= next_line)) { // rank 0's clock decides
       log.line(fmt::format("pack {:8s} t = {:7.4f} s  max speed {:9.3e} m/s  KE/stone {:9.3e} J  contacts {:6d}  "
@@ -71,8 +89,10 @@ Calm deposit(World &w, const io::RunConfig &cfg, Real min_time, Real max_time, c
     POLYDEM_VERIFY(t < max_time,
                    fmt::format("{}: the {} stage did not become quasi-static within packing.{} = {:g} s (max "
                                "speed {:.3e} m/s, threshold max_speed = {:g}; KE/stone {:.3e} J, threshold max_ke = "
-                               "{:g}): raise {} or the thresholds",
-                               p.where, stage, limit, max_time, c.max_speed, p.max_speed, c.ke, p.max_ke, limit));
+                               "{:g}; {} stone(s) at or above max_speed, the fastest gid {} at ({:.4f}, {:.4f}, "
+                               "{:.4f}) m): raise {} or the thresholds",
+                               p.where, stage, limit, max_time, c.max_speed, p.max_speed, c.ke, p.max_ke, c.above,
+                               c.fastest, c.at.x, c.at.y, c.at.z, limit));
   }
 }
 

@@ -40,6 +40,7 @@ set(cli_cases
     pack_bed_too_thin
     pack_bad_gradation
     pack_tiny_ok
+    pack_not_quasi_static
     run_packing_not_ballast
     run_packing_wrong_box
     run_packing_missing_file

@@ -562,6 +562,16 @@ z = p['stones/position'][:, 2]
 assert np.all(z > 0) and np.all(z <= 0.02), z"
 }
 
+case_pack_not_quasi_static() {
+  # A deposit cut short: the error names the key to raise, the thresholds and the fastest stone.
+  write_ballast_deck deck.toml
+  expect_error "packing: the deposit stage did not become quasi-static within packing.max_time = 0.01 s" \
+    pack deck.toml -o "$work/o" --set packing.max_time=0.01
+  grep -Eq 'threshold max_speed = [0-9.e+-]+; KE/stone [0-9.e+-]+ J, threshold max_ke = [0-9.e+-]+; [1-9][0-9]* stone\(s\) at or above max_speed, the fastest gid [0-9]+ at \([0-9.-]+, [0-9.-]+, [0-9.-]+\) m\): raise max_time or the thresholds' err ||
+    fail "the error lacks the thresholds or the fastest stone: $(cat err)"
+  [[ ! -e o/packing.h5 ]] || fail "a failed packing wrote packing.h5"
+}
+
 case_run_packing_not_ballast() {
   write_deck deck.toml
   printf 'not a packing\n' >x.h5
