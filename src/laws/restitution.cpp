@@ -63,6 +63,10 @@ Real restitution_damping(Real restitution) {
   POLYDEM_VERIFY(restitution > 0 && restitution <= 1,
                  fmt::format("coefficient of restitution e must be in (0, 1], got {}", restitution));
   if (restitution == 1) return 0;
+  // ~0.1 s of RK4 impacts per call, and a World asks once per material pair, mostly with the same
+  // e: the last answer is kept (per thread; the result depends on e alone).
+  thread_local Real last_e = -1, last_beta = 0;
+  if (restitution == last_e) return last_beta;
   Real lo = 0, hi = 1;
   while (impact_restitution(hi) > restitution) {
     lo = hi;
@@ -73,7 +77,9 @@ Real restitution_damping(Real restitution) {
     const Real mid = 0.5 * (lo + hi);
     (impact_restitution(mid) > restitution ? lo : hi) = mid;
   }
-  return 0.5 * (lo + hi);
+  last_e = restitution;
+  last_beta = 0.5 * (lo + hi);
+  return last_beta;
 }
 
 } // namespace polydem::laws

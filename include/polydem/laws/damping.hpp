@@ -17,6 +17,7 @@ namespace polydem::laws {
 Real impact_restitution(Real beta);
 
 /// β such that impact_restitution(β) = e, for e in (0, 1]; throws polydem::Error otherwise.
+/// ~0.1 s of work; the last (e, β) is kept per thread, so asking again for the same e is free.
 Real restitution_damping(Real restitution);
 
 /// The damped Hertz normal force  [N]  (0 when it would pull or without overlap).

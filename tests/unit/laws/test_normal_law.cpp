@@ -76,6 +76,16 @@ TEST(RestitutionDamping, MeasuredRestitutionEqualsTheTargetAtEverySpeed) {
   }
 }
 
+TEST(RestitutionDamping, AskedAgainOrInTurnGivesTheSameBits) {
+  // The last answer is kept: the same e again, and e's in turn, give what a first call gave.
+  const Real b5 = restitution_damping(0.5), b3 = restitution_damping(0.3);
+  EXPECT_NE(b5, b3);
+  EXPECT_EQ(restitution_damping(0.3), b3);
+  EXPECT_EQ(restitution_damping(0.5), b5);
+  EXPECT_EQ(restitution_damping(0.5), b5);
+  EXPECT_NEAR(impact_restitution(b5), 0.5, 1e-9);
+}
+
 TEST(RestitutionDamping, RestitutionFallsWithDampingAndNeverPulls) {
   Real previous = impact_restitution(0);
   EXPECT_NEAR(previous, 1.0, 1e-9);
