@@ -1,6 +1,7 @@
 #include "polydem/interactions/contact_history.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -43,15 +44,23 @@ ContactState ContactHistory::state(const ContactKey &key) const {
 
 void ContactHistory::update(const ContactKey &key, const ContactState &s) { update(find(key), key, s); }
 
-ContactState ContactHistory::state(const ContactKey &key, int &slot) const {
-  slot = find(key);
-  return slot >= 0 ? states_[slot] : ContactState{};
+int ContactHistory::claim(const ContactKey &key) {
+  const int k = find(key);
+  if (k >= 0 && alive_[k] == 0) alive_[k] = 1; // a handed-over entry stays so: update() refuses it
+  return k;
+}
+
+size_t ContactHistory::pair_begin(Gid gid_a, Gid gid_b) const {
+  const ContactKey first{
+      gid_a, gid_b, 0, 0, std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::min()};
+  return static_cast<size_t>(std::lower_bound(keys_.begin(), keys_.end(), first) - keys_.begin());
 }
 
 void ContactHistory::update(int k, const ContactKey &key, const ContactState &s) {
   POLYDEM_VERIFY(key.gid_a < key.gid_b,
                  fmt::format("contact key must have gid_a < gid_b, got {} and {}", key.gid_a, key.gid_b));
   if (k >= 0) {
+    POLYDEM_VERIFY(alive_[k] != 2, "a contact history entry was updated after it was handed over");
     states_[k] = s;
     alive_[k] = 1;
   } else {
@@ -74,7 +83,7 @@ void ContactHistory::end_step() {
       keys.push_back(fresh_[f].first);
       states.push_back(fresh_[f++].second);
     }
-    if (k < keys_.size() && alive_[k]) {
+    if (k < keys_.size() && alive_[k] == 1) {
       keys.push_back(keys_[k]);
       states.push_back(states_[k]);
     }

@@ -11,6 +11,10 @@
 
 namespace polydem::interactions {
 
+ContactKey contact_key(Gid gid_a, Gid gid_b, const contact::FeatureContact &c) {
+  return {gid_a, gid_b, static_cast<std::uint8_t>(c.kind_a), static_cast<std::uint8_t>(c.kind_b), c.id_a, c.id_b};
+}
+
 namespace {
 
 using contact::FeatureContact;
@@ -30,68 +34,88 @@ Real smallest_radius(const PairSetup &s) {
 /// oscillation is; β = 0 (e = 1) gives none.
 Real tangential_damping(const PairSetup &s, Real k_t) { return s.law->beta * std::sqrt(s.m_eff * k_t); }
 
-ContactKey key_of(const PairSetup &s, contact::FeatureKind ka, int ia, contact::FeatureKind kb, int ib) {
-  return {s.gid_a, s.gid_b, static_cast<std::uint8_t>(ka), static_cast<std::uint8_t>(kb), ia, ib};
-}
-
-/// The tangential force at a point, from the stored one; stores the new state.
-Vec3 tangential(const PairSetup &s, ContactHistory &history, const ContactKey &key, const Vec3 &n, const Vec3 &v_rel,
-                Real normal_force, Real contact_radius) {
-  int slot;
-  ContactState st = history.state(key, slot);
-  const Real k_t = laws::mindlin_stiffness_effective(s.law->g_star, s.law->e_star, normal_force, contact_radius);
-  const laws::TangentialUpdate u = laws::update_tangential(st.tangential_force, n, -v_rel, k_t, s.dt, s.law->friction,
-                                                           normal_force, tangential_damping(s, k_t));
-  st.tangential_force = u.stored;
-  ++st.age;
-  history.update(slot, key, st);
-  return u.force;
-}
-
 void apply(PairResult &out, const Vec3 &force_a, const Vec3 &lever_a, const Vec3 &lever_b) {
   out.force_a += force_a;
   out.torque_a += cross(lever_a, force_a);
   out.torque_b -= cross(lever_b, force_a);
 }
 
-void single_contact(const FeatureContact &c, const PairSetup &s, ContactHistory &history, PairResult &out) {
-  const Real r_c = contact_radius(c.type, c.kind_a, s.rho_a, s.rho_b);
-  const Vec3 v_rel = relative_velocity(s, c.lever_a, c.lever_b);
-  const Real f_n =
-      laws::damped_hertz_force(s.law->k_hertz, r_c, s.law->beta, s.m_eff, c.overlap, -dot(v_rel, c.normal));
-  const Vec3 f_t = tangential(s, history, key_of(s, c.kind_a, c.id_a, c.kind_b, c.id_b), c.normal, v_rel, f_n, r_c);
-  apply(out, -f_n * c.normal + f_t, c.lever_a, c.lever_b);
+/// One step's laws of a pair, per contact k: its history slot and stored state (spring, age), its
+/// normal force and tangential stiffness, the relative velocity at its point. Plain arrays, left
+/// uninitialised: a pair has a few contacts of the 64 it may have.
+struct PairWork {
+  int n = 0;
+  int slot[contact::kMaxPairContacts];
+  Vec3 spring[contact::kMaxPairContacts];
+  std::int64_t age[contact::kMaxPairContacts];
+  Real f_n[contact::kMaxPairContacts], k_t[contact::kMaxPairContacts];
+  Vec3 v_rel[contact::kMaxPairContacts];
+  FacePatch patch; ///< the face–face contact's corners (patch.n = 0: none)
+};
+
+/// Normal forces and tangential stiffnesses: a single contact's K_t(F_n, R_c) of its type; a
+/// face–face contact's corners F_n,k = w_k F_n(δ_k; R_c(A)) and K_t,k = w_k K_t(Σ F_n, R_c(A)).
+void normal_forces(std::span<const FeatureContact> contacts, const PairSetup &s, PairWork &w) {
+  bool patch_done = false;
+  for (int k = 0; k < w.n; ++k) {
+    const FeatureContact &c = contacts[k];
+    if (c.face_face) {
+      if (patch_done) continue;
+      patch_done = true;
+      make_face_patch(contacts, w.patch);
+      const Real r_c = std::max(2 * smallest_radius(s), std::sqrt(w.patch.area / std::numbers::pi_v<Real>));
+      Real f_total = 0;
+      for (int j = 0; j < w.patch.n; ++j) {
+        const int i = w.patch.index[j];
+        w.v_rel[i] = relative_velocity(s, contacts[i].lever_a, contacts[i].lever_b);
+        w.f_n[i] =
+            w.patch.weight[j] * laws::damped_hertz_force(s.law->k_hertz, r_c, s.law->beta, s.m_eff, contacts[i].overlap,
+                                                         -dot(w.v_rel[i], contacts[i].normal));
+        f_total += w.f_n[i];
+      }
+      const Real k_patch = laws::mindlin_stiffness_effective(s.law->g_star, s.law->e_star, f_total, r_c);
+      for (int j = 0; j < w.patch.n; ++j) w.k_t[w.patch.index[j]] = w.patch.weight[j] * k_patch;
+      continue;
+    }
+    const Real r_c = contact_radius(c.type, c.kind_a, s.rho_a, s.rho_b);
+    w.v_rel[k] = relative_velocity(s, c.lever_a, c.lever_b);
+    w.f_n[k] =
+        laws::damped_hertz_force(s.law->k_hertz, r_c, s.law->beta, s.m_eff, c.overlap, -dot(w.v_rel[k], c.normal));
+    w.k_t[k] = laws::mindlin_stiffness_effective(s.law->g_star, s.law->e_star, w.f_n[k], r_c);
+  }
 }
 
-void face_face_contact(std::span<const FeatureContact> contacts, const PairSetup &s, ContactHistory &history,
-                       PairResult &out) {
-  FacePatch patch;
-  make_face_patch(contacts, patch);
-  const Real r_c = std::max(2 * smallest_radius(s), std::sqrt(patch.area / std::numbers::pi_v<Real>));
-  Real f_n[contact::kMaxPairContacts], f_total = 0;
-  Vec3 v_rel[contact::kMaxPairContacts];
-  for (int k = 0; k < patch.n; ++k) {
-    const FeatureContact &c = contacts[patch.index[k]];
-    v_rel[k] = relative_velocity(s, c.lever_a, c.lever_b);
-    f_n[k] = patch.weight[k] *
-             laws::damped_hertz_force(s.law->k_hertz, r_c, s.law->beta, s.m_eff, c.overlap, -dot(v_rel[k], c.normal));
-    f_total += f_n[k];
-  }
-  // The patch's tangential stiffness K_t(Σ F_n, R_c), shared among the corners by their weights.
-  const Real k_patch = laws::mindlin_stiffness_effective(s.law->g_star, s.law->e_star, f_total, r_c);
-  for (int k = 0; k < patch.n; ++k) {
-    const FeatureContact &c = contacts[patch.index[k]];
-    const ContactKey key = key_of(s, c.kind_a, c.id_a, c.kind_b, c.id_b);
-    int slot;
-    ContactState st = history.state(key, slot);
-    const Real k_t = patch.weight[k] * k_patch;
-    const laws::TangentialUpdate u = laws::update_tangential(st.tangential_force, c.normal, -v_rel[k], k_t, s.dt,
-                                                             s.law->friction, f_n[k], tangential_damping(s, k_t));
-    st.tangential_force = u.stored;
-    ++st.age;
-    history.update(slot, key, st);
-    apply(out, -f_n[k] * c.normal + u.force, c.lever_a, c.lever_b);
-  }
+/// The pair's new keys take over the springs of its unclaimed entries at the same place: each such
+/// entry goes to the new contact nearest its last contact point if that is closer than the pair's
+/// smaller dilation radius ρ (a renamed touching moves by far less between steps); an entry with
+/// no new contact that near ended (a corner that lifted while another landed starts from zero).
+void hand_over(std::span<const FeatureContact> contacts, const PairSetup &s, ContactHistory &history, PairWork &w) {
+  if (std::all_of(w.slot, w.slot + w.n, [](int slot) { return slot >= 0; })) return;
+  const Real reach2 = s.overlap_scale * s.overlap_scale;
+  history.hand_over_unclaimed(s.gid_a, s.gid_b, [&](const ContactState &old) {
+    int best = -1;
+    Real best_d2 = reach2;
+    for (int k = 0; k < w.n; ++k) {
+      if (w.slot[k] >= 0) continue;
+      const Vec3 d = contacts[k].lever_a - old.lever;
+      if (dot(d, d) < best_d2) best = k, best_d2 = dot(d, d);
+    }
+    if (best < 0) return false;
+    w.spring[best] += old.tangential_force;
+    w.age[best] = std::max(w.age[best], old.age);
+    return true;
+  });
+}
+
+/// Contact k's tangential force from its stored state (Coulomb limit μ F_n,k); stores the new
+/// state and applies the contact's force.
+void tangential(std::span<const FeatureContact> contacts, int k, const PairSetup &s, ContactHistory &history,
+                PairWork &w, PairResult &out) {
+  const FeatureContact &c = contacts[k];
+  const laws::TangentialUpdate u = laws::update_tangential(w.spring[k], c.normal, -w.v_rel[k], w.k_t[k], s.dt,
+                                                           s.law->friction, w.f_n[k], tangential_damping(s, w.k_t[k]));
+  history.update(w.slot[k], contact_key(s.gid_a, s.gid_b, c), {u.stored, w.age[k] + 1, c.lever_a});
+  apply(out, -w.f_n[k] * c.normal + u.force, c.lever_a, c.lever_b);
 }
 
 } // namespace
@@ -99,20 +123,31 @@ void face_face_contact(std::span<const FeatureContact> contacts, const PairSetup
 void pair_forces(std::span<const FeatureContact> contacts, const PairSetup &s, ContactHistory &history,
                  PairResult &out) {
   out = PairResult{};
-  bool patch_done = false;
-  for (int k = 0; k < static_cast<int>(contacts.size()); ++k) {
+  PairWork w;
+  w.n = static_cast<int>(contacts.size());
+  for (int k = 0; k < w.n; ++k) {
     const FeatureContact &c = contacts[k];
+    w.slot[k] = history.claim(contact_key(s.gid_a, s.gid_b, c));
+    const ContactState st = history.at(w.slot[k]);
+    w.spring[k] = st.tangential_force;
+    w.age[k] = st.age;
     const Real ratio = c.overlap / s.overlap_scale;
     out.max_overlap = std::max(out.max_overlap, c.overlap);
     if (!(ratio <= out.max_overlap_ratio)) { // also catches NaN
       out.max_overlap_ratio = ratio;
       out.worst = k;
     }
-    if (!c.face_face) {
-      single_contact(c, s, history, out);
+  }
+  normal_forces(contacts, s, w);
+  hand_over(contacts, s, history, w);
+  // In the contacts' order; the face–face contact's corners in polygon order, at its first corner.
+  bool patch_done = false;
+  for (int k = 0; k < w.n; ++k) {
+    if (!contacts[k].face_face) {
+      tangential(contacts, k, s, history, w, out);
       ++out.contacts;
     } else if (!patch_done) {
-      face_face_contact(contacts, s, history, out);
+      for (int j = 0; j < w.patch.n; ++j) tangential(contacts, w.patch.index[j], s, history, w, out);
       patch_done = true;
       ++out.contacts;
     }

@@ -56,6 +56,10 @@ Checkpoint read_checkpoint(const std::string &path) {
       throw Error(fmt::format("{} (not a polydem checkpoint)", e.what()));
     }
   }();
+  if (format != ckpt::format_tag && format.starts_with("polydem-checkpoint-"))
+    r.fail("", fmt::format("has format '{}', this build reads '{}': it was written by another polydem version; "
+                           "continue that run with the build that wrote it (its log.txt names the commit)",
+                           format, ckpt::format_tag));
   if (format != ckpt::format_tag)
     r.fail("", fmt::format("has format '{}', expected '{}' (not a polydem checkpoint)", format, ckpt::format_tag));
   Checkpoint c;

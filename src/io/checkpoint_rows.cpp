@@ -62,16 +62,17 @@ std::vector<Column> body_columns(const std::vector<CheckpointBody> &bodies) {
 }
 
 std::vector<Column> contact_columns(const std::vector<interactions::ContactHistory::Entry> &contacts) {
-  std::vector<Column> c{make("/contacts/gid", Kind::Int64, 2, "1"), make("/contacts/kind", Kind::Int32, 2, "1"),
-                        make("/contacts/feature", Kind::Int32, 2, "1"),
-                        make("/contacts/tangential_force", Kind::Float64, 3, "N"),
-                        make("/contacts/age", Kind::Int64, 1, "steps")};
+  std::vector<Column> c{
+      make("/contacts/gid", Kind::Int64, 2, "1"),     make("/contacts/kind", Kind::Int32, 2, "1"),
+      make("/contacts/feature", Kind::Int32, 2, "1"), make("/contacts/tangential_force", Kind::Float64, 3, "N"),
+      make("/contacts/age", Kind::Int64, 1, "steps"), make("/contacts/lever", Kind::Float64, 3, "m")};
   for (const auto &e : contacts) {
     c[0].ints.insert(c[0].ints.end(), {e.key.gid_a, e.key.gid_b});
     c[1].ints.insert(c[1].ints.end(), {e.key.kind_a, e.key.kind_b});
     c[2].ints.insert(c[2].ints.end(), {e.key.id_a, e.key.id_b});
     put(c[3], e.state.tangential_force);
     c[4].ints.push_back(e.state.age);
+    put(c[5], e.state.lever);
   }
   return c;
 }
@@ -107,6 +108,7 @@ std::vector<interactions::ContactHistory::Entry> contacts_of(const std::vector<C
     k.id_b = static_cast<std::int32_t>(c[2].ints[2 * i + 1]);
     out[i].state.tangential_force = vec3_at(c[3], i);
     out[i].state.age = c[4].ints[i];
+    out[i].state.lever = vec3_at(c[5], i);
   }
   return out;
 }

@@ -13,7 +13,7 @@
 
 namespace polydem::io::ckpt {
 
-inline constexpr const char *format_tag = "polydem-checkpoint-1";
+inline constexpr const char *format_tag = "polydem-checkpoint-2";
 
 /// One dataset of width `cols`: integers (int32 or int64 on disk) or float64, row-major.
 struct Column {

@@ -240,7 +240,7 @@ struct Kind {
   void (*describe)(const std::string &, const Peek &, FileInfo &, Fields &);
 };
 
-constexpr std::array<Kind, 5> kinds{{{"polydem-checkpoint-1", "checkpoint", describe_checkpoint},
+constexpr std::array<Kind, 5> kinds{{{"polydem-checkpoint-2", "checkpoint", describe_checkpoint},
                                      {"polydem-packing-1", "packing", describe_packing},
                                      {"polydem-snapshot-1", "snapshot", describe_snapshot},
                                      {"polydem-series-1", "series", describe_series},

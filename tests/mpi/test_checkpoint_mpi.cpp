@@ -49,7 +49,7 @@ io::Checkpoint whole() {
   for (int k = 0; k < 97; ++k) {
     interactions::ContactHistory::Entry e;
     e.key = {k % 9 - 2, 100 + k, static_cast<std::uint8_t>(k % 3), static_cast<std::uint8_t>(k % 4), k, 7 * k};
-    e.state = {rand3(rng), k * 3};
+    e.state = {rand3(rng), k * 3, rand3(rng)};
     c.contacts.push_back(e);
   }
   std::shuffle(c.bodies.begin(), c.bodies.end(), rng);
@@ -134,6 +134,7 @@ TEST(CheckpointMPI, SpreadOverTheRanksIsTheSerialFileAndReadsBackExactly) {
     EXPECT_EQ(back.contacts[i].key, sorted.contacts[i].key);
     EXPECT_TRUE(same(back.contacts[i].state.tangential_force, sorted.contacts[i].state.tangential_force));
     EXPECT_EQ(back.contacts[i].state.age, sorted.contacts[i].state.age);
+    EXPECT_TRUE(same(back.contacts[i].state.lever, sorted.contacts[i].state.lever));
   }
   EXPECT_EQ(back.templates.size(), 2u);
   EXPECT_EQ(back.templates[0].name, "cube");
@@ -174,6 +175,17 @@ TEST(CheckpointMPI, ACorruptedOrTruncatedFileIsANamedError) {
     EXPECT_NE(e2.find("short.h5"), std::string::npos) << e2;
     const std::string e3 = error_of([&] { io::read_checkpoint(dir + "/none.h5"); });
     EXPECT_NE(e3.find("does not exist"), std::string::npos) << e3;
+    // A checkpoint of the format before this one (its tag rewritten in place): named, not misread.
+    std::string older = bytes;
+    const auto tag = older.find("polydem-checkpoint-2");
+    ASSERT_NE(tag, std::string::npos);
+    older[tag + std::string("polydem-checkpoint-").size()] = '1';
+    std::ofstream(dir + "/older.h5", std::ios::binary) << older;
+    const std::string e4 = error_of([&] { io::read_checkpoint(dir + "/older.h5"); });
+    EXPECT_NE(e4.find("older.h5"), std::string::npos) << e4;
+    EXPECT_NE(e4.find("has format 'polydem-checkpoint-1', this build reads 'polydem-checkpoint-2'"), std::string::npos)
+        << e4;
+    EXPECT_NE(e4.find("another polydem version"), std::string::npos) << e4;
   }
   world.barrier();
   if (world.root()) fs::remove_all(dir);

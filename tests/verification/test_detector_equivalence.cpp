@@ -8,7 +8,7 @@
 // doubles must be bitwise equal (memcmp), as must the contact counts.
 // The reference detector costs ~40 µs per near pair and step, so the CI-size test starts from the
 // heap 0.1 s after the throw (reached with the fast detector; both compared runs start from that
-// state with an empty contact history) and compares 800 steps with ~200 contacts standing and a
+// state with an empty contact history) and compares 800 steps with ~140 contacts standing and a
 // few hundred forming; the `long` test compares 4000 steps from the throw itself. Either must see
 // many contacts (checked), or the comparison would prove nothing.
 
@@ -177,9 +177,9 @@ void expect_identical_runs(const Scene &scene, int steps, int min_contacts, long
 
 } // namespace
 
-// CI size: the heap 0.1 s after the throw (~200 contacts), 800 steps with each detector.
+// CI size: the heap 0.1 s after the throw (~140 contacts), 800 steps with each detector.
 TEST(DetectorEquivalenceVerification, FastAndReferenceRunsAreBitwiseIdentical) {
-  expect_identical_runs(heap_after(10000), 800, 150, 200);
+  expect_identical_runs(heap_after(10000), 800, 120, 200);
 }
 
 // Label long: from the throw itself, 4000 steps with each detector (contacts form from none).

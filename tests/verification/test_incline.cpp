@@ -21,6 +21,12 @@
 //    integrator is exact for a constant force, so the engine should match to rounding; 1 % fails
 //    on any error in the Coulomb cap or the normal load. Measured: 1.962 m/s² both ways (theory
 //    1.962).
+//  - On a fixed block of the same size (edges over edges, tilted gravity) instead of the wall: the
+//    overlap polygon's corners are corners of both faces, and which features name each corner
+//    changes between steps with the rounding of the block's tiny motions. The same two checks
+//    (holding: the displacement bound; sliding: a over 0.01–0.03 s) show that a contact's spring
+//    survives its features being renamed (pair_forces.hpp): when a new key started its spring
+//    from zero, the block crept 10 μm (5e-3 r) in 0.18 s well below the friction angle.
 
 #include <gtest/gtest.h>
 
@@ -123,9 +129,63 @@ void check_slides(bool tilted_wall) {
   EXPECT_LT(norm(w.store().omega[0]), 1e-3); // slides, does not tumble
 }
 
+/// The block on a fixed block of the same size instead, edges over edges, under tilted gravity:
+/// the overlap polygon's corners are corners of both faces, so which features describe each one
+/// changes from step to step with the rounding of the block's small motions.
+void build_on_block(sim::World &w, const Incline &in) {
+  w.add_material(granite(kMu, 0.3));
+  w.add_shape(cube(kEdge, kRadius));
+  const Real c = std::cos(in.theta), s = std::sin(in.theta);
+  w.set_options(options(kDt, 1e-3, {kG * s, 0, -kG * c}, {{-2, -2, -2}, {2, 2, 2}, {}}));
+  const Real rho = granite().density, a = kEdge, r = kRadius, pi = std::numbers::pi_v<Real>;
+  const Real mass = rho * (a * a * a + 6 * a * a * r + 3 * pi * a * r * r + 4 * pi * r * r * r / 3);
+  const Real r_c = std::max(2 * r, a / std::sqrt(pi));
+  const Real k = laws::hertz_modulus(granite().shear_modulus, granite().poisson) * std::sqrt(r_c);
+  const Real overlap = std::pow(mass * kG * c / k, Real(2) / 3);
+  sim::BodyInit base{0, 0, 1, {0, 0, 0}};
+  base.motion = integration::Motion::Fixed;
+  w.add_body(base);
+  w.add_body({0, 0, 1, {0, 0, a + 2 * r - overlap}});
+  w.start();
+}
+
+void check_holds_on_block() {
+  const Incline in = make_incline(0.8 * kMu, false);
+  sim::World w;
+  build_on_block(w, in);
+  constexpr int kSettle = 10000, kSteps = 100000;
+  Real s0 = 0, max_dev = 0;
+  for (int step = 1; step <= kSteps; ++step) {
+    w.step();
+    ASSERT_EQ(w.contacts(), 1) << "step " << step;
+    const Real s = w.store().x[1].x;
+    if (step == kSettle) s0 = s;
+    if (step > kSettle) max_dev = std::max(max_dev, std::abs(s - s0));
+  }
+  ::testing::Test::RecordProperty("max_displacement_after_settling_m", fmt::format("{:.4g}", max_dev));
+  EXPECT_LT(max_dev, 1e-3 * kRadius);
+}
+
+void check_slides_on_block() {
+  const Incline in = make_incline(1.5 * kMu, false);
+  sim::World w;
+  build_on_block(w, in);
+  std::vector<Real> t, v;
+  while (w.time() < 0.03) { // 0.5 mm of slip at most: the faces stay overlapping
+    w.step();
+    ASSERT_EQ(w.contacts(), 1) << "t = " << w.time();
+    if (w.time() >= 0.01) t.push_back(w.time()), v.push_back(w.store().v[1].x);
+  }
+  const Real measured = fit_slope(t, v), theory = kG * (std::sin(in.theta) - kMu * std::cos(in.theta));
+  ::testing::Test::RecordProperty("acceleration", fmt::format("{:.8g} (theory {:.8g})", measured, theory));
+  EXPECT_NEAR(measured, theory, 0.01 * theory);
+}
+
 } // namespace
 
 TEST(InclineVerification, BlockHoldsBelowFrictionAngleTiltedGravity) { check_holds(false); }
 TEST(InclineVerification, BlockHoldsBelowFrictionAngleTiltedWall) { check_holds(true); }
 TEST(InclineVerification, BlockSlidesAboveFrictionAngleTiltedGravity) { check_slides(false); }
 TEST(InclineVerification, BlockSlidesAboveFrictionAngleTiltedWall) { check_slides(true); }
+TEST(InclineVerification, BlockHoldsBelowFrictionAngleOnAnEqualBlock) { check_holds_on_block(); }
+TEST(InclineVerification, BlockSlidesAboveFrictionAngleOnAnEqualBlock) { check_slides_on_block(); }

@@ -5,14 +5,15 @@
 //
 // Layout (n bodies, m contacts, w walls, rows sorted by gid / contact key, so the file is the same
 // for any number of ranks):
-//   root attributes  format = "polydem-checkpoint-1", version (the code), deck (resolved deck
+//   root attributes  format = "polydem-checkpoint-2", version (the code), deck (resolved deck
 //                    text), kind ("run" or "ballast"), step (int64), time (s), ranks (int64, the
 //                    ranks that wrote it: informative, not checksummed), checksum (16 hex digits)
 //   /bodies          gid (n,) int64, shape (n,) int32, scale (n,), mass (n,) kg, position,
 //                    velocity, angular_velocity, force, torque, position_at_build (n, 3),
 //                    quaternion (n, 4: w x y z)
 //   /contacts        gid (m, 2) int64 (a < b; a wall is −1 − its index), kind (m, 2) int32,
-//                    feature (m, 2) int32, tangential_force (m, 3) N on a, age (m,) int64 steps
+//                    feature (m, 2) int32, tangential_force (m, 3) N on a, age (m,) int64 steps,
+//                    lever (m, 3) m (contact point minus a's centre, world frame)
 //   /walls           point, point_at_build (w, 3) m
 //   /templates       name (t,) strings, radius (t,) m, vertex_offsets (t + 1,) int64,
 //                    vertices (v, 3) m (the World's templates, principal frame)

@@ -1,7 +1,7 @@
 #pragma once
 // describe_file: what a polydem HDF5 file holds, for `polydem info FILE` (docs/output.md,
 // section "polydem info"). The kind is told by the root attribute `format`:
-//   polydem-checkpoint-1  step, time, bodies, contacts, walls, templates, kind, version, ranks,
+//   polydem-checkpoint-2  step, time, bodies, contacts, walls, templates, kind, version, ranks,
 //                         checksum and whether it verifies (read_checkpoint), the state scalars
 //   polydem-packing-1     stones, templates, material, box, the deposition report; read_packing's
 //                         checks
@@ -22,7 +22,7 @@
 namespace polydem::io {
 
 struct FileInfo {
-  std::string format; ///< the root attribute `format`, e.g. "polydem-checkpoint-1"
+  std::string format; ///< the root attribute `format`, e.g. "polydem-checkpoint-2"
   std::string kind;   ///< the same in words: "checkpoint", "packing", "snapshot", "series", "final state"
   /// What it holds, in display order: (name, value with its units), e.g. ("time", "0.125 s").
   std::vector<std::pair<std::string, std::string>> fields;

@@ -1,5 +1,6 @@
 // ContactHistory: created at first touch, kept while detected, dropped when the contact ends,
-// independent of the visiting order; checked against a std::map model on random sequences.
+// independent of the visiting order; checked against a std::map model on random sequences; a
+// pair's unclaimed entries offered for handing over, dropped once taken.
 
 #include <gtest/gtest.h>
 
@@ -35,6 +36,49 @@ TEST(ContactHistory, CreatedAtFirstTouchKeptWhileDetectedDroppedWhenEnded) {
   h.end_step();
   EXPECT_EQ(h.size(), 0);
   EXPECT_EQ(h.state(key(1, 2)).tangential_force.x, 0);
+}
+
+TEST(ContactHistory, OffersOnlyThePairsUnclaimedEntriesAndDropsWhatWasTaken) {
+  ContactHistory h;
+  h.begin_step();
+  h.update(key(1, 2, 0), {{1, 0, 0}, 5});
+  h.update(key(1, 2, 1), {{0, 2, 0}, 9});
+  h.update(key(1, 2, 2), {{0, 0, 4}, 3});
+  h.update(key(1, 3, 0), {{8, 0, 0}, 1});  // another pair
+  h.update(key(0, 2, 0), {{16, 0, 0}, 1}); // another pair, just before (1, 2) in key order
+  h.end_step();
+  h.begin_step();
+  const int kept = h.claim(key(1, 2, 1)); // the pair keeps one contact, two vanished
+  ASSERT_GE(kept, 0);
+  EXPECT_EQ(h.claim(key(1, 2, 1)), kept); // claiming again: the same slot
+  EXPECT_EQ(h.at(kept).tangential_force.y, 2);
+  EXPECT_EQ(h.claim(key(1, 2, 7)), -1); // a new key
+  EXPECT_EQ(h.at(-1).age, 0);
+  std::vector<std::int64_t> offered; // by age: (1, 2, 0) and (1, 2, 2), not the claimed one
+  h.hand_over_unclaimed(1, 2, [&](const ContactState &st) {
+    offered.push_back(st.age);
+    return st.age == 3; // takes (1, 2, 2) only
+  });
+  EXPECT_EQ(offered, (std::vector<std::int64_t>{5, 3}));
+  offered.clear();
+  h.hand_over_unclaimed(1, 2, [&](const ContactState &st) {
+    offered.push_back(st.age);
+    return false;
+  });
+  EXPECT_EQ(offered, (std::vector<std::int64_t>{5})); // the taken one is offered no more
+  int calls = 0;
+  h.hand_over_unclaimed(5, 6, [&](const ContactState &) { return ++calls, false; });
+  EXPECT_EQ(calls, 0); // no such pair
+  h.update(kept, key(1, 2, 1), {{0, 3, 0}, 10});
+  h.update(-1, key(1, 2, 7), {{0, 0, 4}, 4});
+  EXPECT_THROW(h.update(h.claim(key(1, 2, 2)), key(1, 2, 2), {}), Error); // handed over: gone
+  h.end_step();
+  // Kept: the claimed and the new key; dropped: the handed-over, the unclaimed, the other pairs'.
+  ASSERT_EQ(h.size(), 2);
+  EXPECT_EQ(h.keys()[0], key(1, 2, 1));
+  EXPECT_EQ(h.keys()[1], key(1, 2, 7));
+  EXPECT_EQ(h.states()[1].tangential_force.z, 4);
+  EXPECT_EQ(h.states()[1].age, 4);
 }
 
 TEST(ContactHistory, StorageDoesNotDependOnTheVisitingOrder) {

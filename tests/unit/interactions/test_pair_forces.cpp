@@ -1,7 +1,8 @@
 // Per-contact forces (polydem/interactions/pair_forces.hpp, contact_radius.hpp): the contact radius
 // of each feature type in closed form; a vertex–face contact's normal force is the Hertz law with
 // R_c = 2ρ, pointing from B to A on A; the Mindlin tangential force with its history (created at
-// first touch, updated, with its dashpot while sticking, capped at μF_n); Newton's third law with torques on random
+// first touch, updated, with its dashpot while sticking, capped at μF_n; handed over to a lasting
+// contact's new keys at the same place); Newton's third law with torques on random
 // stone pairs from the detector; and the face–face area rule: a uniform overlap gives F_n(δ; R_c(A)) whatever the
 // number of corners of the overlap polygon, whose weights sum to 1.
 
@@ -17,6 +18,7 @@
 #include "polydem/bench/pose_pairs.hpp"
 #include "polydem/contact/detector.hpp"
 #include "polydem/contact/packed_core.hpp"
+#include "polydem/core/error.hpp"
 #include "polydem/geometry/factories.hpp"
 #include "polydem/geometry/shape_template.hpp"
 #include "polydem/geometry/voronoi.hpp"
@@ -263,6 +265,98 @@ TEST(PairForces, StoredTangentialForceIsTurnedIntoTheNewTangentPlane) {
   EXPECT_EQ(h.states()[0].age, 5);
   EXPECT_LE(norm(f_t - norm(stored) * t), 1e-12 * norm(stored)); // magnitude kept, ⊥ n
   EXPECT_LE(norm(r.force_a + f_n * n - f_t), 1e-12 * f_n);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Handover: a lasting contact described by other features keeps its spring
+
+/// The same touching under other feature ids (as when the contact point moves on to a neighbour).
+FeatureContact renamed(FeatureContact c, int id_a, int id_b) {
+  c.id_a = id_a;
+  c.id_b = id_b;
+  return c;
+}
+
+TEST(PairForces, ANewKeyOfALastingContactTakesOverItsSpringALostContactStartsAtZero) {
+  const laws::PairLaw law = granite_law(0.5, 0.5);
+  const Real rho_s = 0.006, rho_b = 0.002, dt = 1e-6, speed = 1e-3;
+  const Body sphere(geometry::point_core(), rho_s), box(geometry::box_core(0.05, 0.04, 0.03), rho_b);
+  test::Rng rng(17);
+  const SphereOnFace g = sphere_on_face(box, rho_s, 2e-5, rng);
+  const std::vector<FeatureContact> c = detect(sphere, g.sphere, box, g.box);
+  ASSERT_EQ(c.size(), 1u);
+  const Vec3 n = c[0].normal, t = normalized(cross(n, test::random_unit(rng)));
+  PairSetup s = make_setup(law, rho_s, rho_b, dt);
+  s.b.v = speed * t;
+  const Real f_n = laws::hertz_force(law.k_hertz, 2 * rho_s, c[0].overlap);
+  const Vec3 step = (laws::mindlin_stiffness_effective(law.g_star, law.e_star, f_n, 2 * rho_s) * dt * speed) * t;
+  ContactHistory h;
+  for (int k = 0; k < 3; ++k) evaluate(c, s, h);
+  EXPECT_LE(norm(h.states()[0].tangential_force - 3 * step), 1e-12 * norm(step));
+  // The next step names other features: the spring goes on (it would restart at one step's growth).
+  const std::vector<FeatureContact> other{renamed(c[0], c[0].id_a, c[0].id_b + 1)};
+  evaluate(other, s, h);
+  ASSERT_EQ(h.size(), 1);
+  EXPECT_EQ(h.keys()[0].id_b, c[0].id_b + 1);
+  EXPECT_EQ(h.states()[0].age, 4);
+  EXPECT_LE(norm(h.states()[0].tangential_force - 4 * step), 1e-12 * norm(step));
+  // A step without contact ends it: touching again, under either name, starts from zero.
+  evaluate({}, s, h);
+  EXPECT_EQ(h.size(), 0);
+  evaluate(c, s, h);
+  EXPECT_EQ(h.states()[0].age, 1);
+  EXPECT_LE(norm(h.states()[0].tangential_force - step), 1e-12 * norm(step));
+}
+
+TEST(PairForces, AVanishedSpringGoesToTheNewContactAtItsPlaceNoneFartherThanTheRadius) {
+  const laws::PairLaw law = granite_law(0.5, 0.5);
+  const Real rho_s = 0.006, rho_b = 0.002;
+  const Body sphere(geometry::point_core(), rho_s), box(geometry::box_core(0.05, 0.04, 0.03), rho_b);
+  test::Rng rng(18);
+  const SphereOnFace g = sphere_on_face(box, rho_s, 2e-5, rng);
+  const std::vector<FeatureContact> c = detect(sphere, g.sphere, box, g.box);
+  ASSERT_EQ(c.size(), 1u);
+  const Vec3 n = c[0].normal, t = normalized(cross(n, test::random_unit(rng)));
+  const PairSetup s = make_setup(law, rho_s, rho_b); // no motion: the springs only turn; ρ_min = 2 mm
+  const Real f_n = laws::hertz_force(law.k_hertz, 2 * rho_s, c[0].overlap);
+  const Vec3 spring = 0.05 * law.friction * f_n * t; // well below the Coulomb limit
+  const auto stored = [&] {
+    ContactHistory h;
+    h.begin_step();
+    h.update(contact_key(s.gid_a, s.gid_b, c[0]), {spring, 7, c[0].lever_a});
+    h.end_step();
+    return h;
+  };
+  const auto moved = [&](int id, Real by) { // renamed, its point moved along t
+    FeatureContact m = renamed(c[0], c[0].id_a, id);
+    m.lever_a += by * t;
+    m.lever_b += by * t;
+    return m;
+  };
+  // Two new keys, 0.5 mm and 1.5 mm from the old point: the nearer takes the whole spring.
+  ContactHistory h = stored();
+  evaluate({moved(40, 1.5e-3), moved(41, 0.5e-3)}, s, h);
+  ASSERT_EQ(h.size(), 2);
+  EXPECT_EQ(norm(h.states()[0].tangential_force), 0);
+  EXPECT_EQ(h.states()[0].age, 1);
+  EXPECT_LE(norm(h.states()[1].tangential_force - spring), 1e-12 * norm(spring));
+  EXPECT_EQ(h.states()[1].age, 8);
+  // The only new key 2.5 mm away (beyond ρ_min): the old touching ended, the new one starts at zero.
+  h = stored();
+  evaluate({moved(42, 2.5e-3)}, s, h);
+  ASSERT_EQ(h.size(), 1);
+  EXPECT_EQ(norm(h.states()[0].tangential_force), 0);
+  EXPECT_EQ(h.states()[0].age, 1);
+  // Two vanished springs at one place go on in the one new key there, summed.
+  h = ContactHistory{};
+  h.begin_step();
+  h.update(contact_key(s.gid_a, s.gid_b, c[0]), {spring, 7, c[0].lever_a});
+  h.update(contact_key(s.gid_a, s.gid_b, renamed(c[0], c[0].id_a, 50)), {0.5 * spring, 9, c[0].lever_a});
+  h.end_step();
+  evaluate({moved(43, 0.1e-3)}, s, h);
+  ASSERT_EQ(h.size(), 1);
+  EXPECT_LE(norm(h.states()[0].tangential_force - 1.5 * spring), 1e-12 * norm(spring));
+  EXPECT_EQ(h.states()[0].age, 10);
 }
 
 // ---------------------------------------------------------------------------------------------------

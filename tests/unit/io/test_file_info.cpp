@@ -81,7 +81,7 @@ TEST_F(FileInfoTest, ACheckpointIsDescribedAndVerified) {
   const Checkpoint c = checkpoint();
   const std::string sum = write_checkpoint(parallel::Comm{}, path, c);
   const FileInfo info = describe_file(path);
-  EXPECT_EQ(info.format, "polydem-checkpoint-1");
+  EXPECT_EQ(info.format, "polydem-checkpoint-2");
   EXPECT_EQ(info.kind, "checkpoint");
   EXPECT_TRUE(info.usable) << info.problem;
   EXPECT_EQ(field(info, "step"), "12500");
@@ -162,7 +162,7 @@ TEST_F(FileInfoTest, HDF5FilesOfNoOrAForeignFormatAreNotPolydemFiles) {
   H5Fclose(f);
   e = error_of([&] { describe_file(foreign); });
   EXPECT_TRUE(has(e, foreign + ": not a polydem file (format attribute 'netcdf-4', expected one of "
-                               "polydem-checkpoint-1, polydem-packing-1,"))
+                               "polydem-checkpoint-2, polydem-packing-1,"))
       << e;
 }
 
