@@ -60,8 +60,22 @@ Incline make_incline(Real tan_theta, bool tilted_wall) {
   return {th, false, {0, 0, 1}, {1, 0, 0}}; // g = g (sin θ, 0, −cos θ)
 }
 
-/// The block placed face-down at the static overlap of the normal load m g cos θ (uniform over
-/// the face: F = k_H √R_c δ^{3/2} with the area rule's R_c = max(2r, √(A/π)), A = edge²).
+/// The dilated cube's exact mass (core, face slabs, edge quarter-cylinders, corner ball pieces),
+/// needed before add_body to place the block; checked against the engine's.
+Real block_mass() {
+  const Real a = kEdge, r = kRadius, pi = std::numbers::pi_v<Real>;
+  return granite().density * (a * a * a + 6 * a * a * r + 3 * pi * a * r * r + 4 * pi * r * r * r / 3);
+}
+
+/// The static overlap of the block face-down under the normal load m g cos θ (uniform over the
+/// face: F = k_H √R_c δ^{3/2} with the area rule's R_c = max(2r, √(A/π)), A = edge²).
+Real static_overlap(Real cos_theta) {
+  const Real r_c = std::max(2 * kRadius, kEdge / std::sqrt(std::numbers::pi_v<Real>));
+  const Real k = laws::hertz_modulus(granite().shear_modulus, granite().poisson) * std::sqrt(r_c);
+  return std::pow(block_mass() * kG * cos_theta / k, Real(2) / 3);
+}
+
+/// The block placed face-down at its static overlap.
 void build(sim::World &w, const Incline &in) {
   w.add_material(granite(kMu, 0.3));
   w.add_shape(cube(kEdge, kRadius));
@@ -70,16 +84,9 @@ void build(sim::World &w, const Incline &in) {
   const Quat q = in.tilted_wall ? quat_from_axis_angle({0, 1, 0}, -in.theta) : Quat::identity();
   w.add_wall({"incline", {{0, 0, 0}, in.normal, 0}, {0, 0, 0}, 0});
   w.set_options(options(kDt, 1e-3, g, {{-2, -2, -2}, {2, 2, 2}, {}}));
-  // The dilated cube's exact mass (core, face slabs, edge quarter-cylinders, corner ball pieces),
-  // needed before add_body to place the block; checked against the engine's below.
-  const Real rho = granite().density, a = kEdge, r = kRadius, pi = std::numbers::pi_v<Real>;
-  const Real mass = rho * (a * a * a + 6 * a * a * r + 3 * pi * a * r * r + 4 * pi * r * r * r / 3);
-  const Real r_c = std::max(2 * r, a / std::sqrt(pi));
-  const Real k = laws::hertz_modulus(granite().shear_modulus, granite().poisson) * std::sqrt(r_c);
-  const Real overlap = std::pow(mass * kG * c / k, Real(2) / 3);
-  w.add_body({0, 0, 1, (a / 2 + r - overlap) * in.normal, q});
+  w.add_body({0, 0, 1, (kEdge / 2 + kRadius - static_overlap(c)) * in.normal, q});
   w.start();
-  EXPECT_NEAR(w.store().mass[0], mass, 1e-9 * mass);
+  EXPECT_NEAR(w.store().mass[0], block_mass(), 1e-9 * block_mass());
 }
 
 Real along(const sim::World &w, const Incline &in) { return dot(w.store().x[0], in.downhill); }
@@ -137,15 +144,10 @@ void build_on_block(sim::World &w, const Incline &in) {
   w.add_shape(cube(kEdge, kRadius));
   const Real c = std::cos(in.theta), s = std::sin(in.theta);
   w.set_options(options(kDt, 1e-3, {kG * s, 0, -kG * c}, {{-2, -2, -2}, {2, 2, 2}, {}}));
-  const Real rho = granite().density, a = kEdge, r = kRadius, pi = std::numbers::pi_v<Real>;
-  const Real mass = rho * (a * a * a + 6 * a * a * r + 3 * pi * a * r * r + 4 * pi * r * r * r / 3);
-  const Real r_c = std::max(2 * r, a / std::sqrt(pi));
-  const Real k = laws::hertz_modulus(granite().shear_modulus, granite().poisson) * std::sqrt(r_c);
-  const Real overlap = std::pow(mass * kG * c / k, Real(2) / 3);
   sim::BodyInit base{0, 0, 1, {0, 0, 0}};
   base.motion = integration::Motion::Fixed;
   w.add_body(base);
-  w.add_body({0, 0, 1, {0, 0, a + 2 * r - overlap}});
+  w.add_body({0, 0, 1, {0, 0, kEdge + 2 * kRadius - static_overlap(c)}});
   w.start();
 }
 

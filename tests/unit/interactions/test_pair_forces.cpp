@@ -277,18 +277,36 @@ FeatureContact renamed(FeatureContact c, int id_a, int id_b) {
   return c;
 }
 
+/// A sphere (ρ = 6 mm) on a face of a box (ρ = 2 mm), 20 μm deep: its one vertex–face contact, a
+/// tangent t, the Hertz force and the pair's set-up (no motion).
+struct OneContact {
+  laws::PairLaw law = granite_law(0.5, 0.5);
+  Real rho_s = 0.006, rho_b = 0.002;
+  std::vector<FeatureContact> c;
+  Vec3 t{0, 0, 0};
+  Real f_n = 0;
+  PairSetup s;
+  explicit OneContact(std::uint64_t seed, Real dt = 1e-6) {
+    const Body sphere(geometry::point_core(), rho_s), box(geometry::box_core(0.05, 0.04, 0.03), rho_b);
+    test::Rng rng(seed);
+    const SphereOnFace g = sphere_on_face(box, rho_s, 2e-5, rng);
+    c = detect(sphere, g.sphere, box, g.box);
+    t = normalized(cross(g.normal, test::random_unit(rng)));
+    f_n = c.empty() ? 0 : laws::hertz_force(law.k_hertz, 2 * rho_s, c[0].overlap);
+    s = make_setup(law, rho_s, rho_b, dt);
+  }
+};
+
 TEST(PairForces, ANewKeyOfALastingContactTakesOverItsSpringALostContactStartsAtZero) {
-  const laws::PairLaw law = granite_law(0.5, 0.5);
-  const Real rho_s = 0.006, rho_b = 0.002, dt = 1e-6, speed = 1e-3;
-  const Body sphere(geometry::point_core(), rho_s), box(geometry::box_core(0.05, 0.04, 0.03), rho_b);
-  test::Rng rng(17);
-  const SphereOnFace g = sphere_on_face(box, rho_s, 2e-5, rng);
-  const std::vector<FeatureContact> c = detect(sphere, g.sphere, box, g.box);
+  const Real dt = 1e-6, speed = 1e-3;
+  OneContact one(17, dt);
+  const std::vector<FeatureContact> &c = one.c;
   ASSERT_EQ(c.size(), 1u);
-  const Vec3 n = c[0].normal, t = normalized(cross(n, test::random_unit(rng)));
-  PairSetup s = make_setup(law, rho_s, rho_b, dt);
+  const laws::PairLaw &law = one.law;
+  const Real rho_s = one.rho_s, f_n = one.f_n;
+  const Vec3 t = one.t;
+  PairSetup s = one.s;
   s.b.v = speed * t;
-  const Real f_n = laws::hertz_force(law.k_hertz, 2 * rho_s, c[0].overlap);
   const Vec3 step = (laws::mindlin_stiffness_effective(law.g_star, law.e_star, f_n, 2 * rho_s) * dt * speed) * t;
   ContactHistory h;
   for (int k = 0; k < 3; ++k) evaluate(c, s, h);
@@ -309,17 +327,12 @@ TEST(PairForces, ANewKeyOfALastingContactTakesOverItsSpringALostContactStartsAtZ
 }
 
 TEST(PairForces, AVanishedSpringGoesToTheNewContactAtItsPlaceNoneFartherThanTheRadius) {
-  const laws::PairLaw law = granite_law(0.5, 0.5);
-  const Real rho_s = 0.006, rho_b = 0.002;
-  const Body sphere(geometry::point_core(), rho_s), box(geometry::box_core(0.05, 0.04, 0.03), rho_b);
-  test::Rng rng(18);
-  const SphereOnFace g = sphere_on_face(box, rho_s, 2e-5, rng);
-  const std::vector<FeatureContact> c = detect(sphere, g.sphere, box, g.box);
+  const OneContact one(18);
+  const std::vector<FeatureContact> &c = one.c;
   ASSERT_EQ(c.size(), 1u);
-  const Vec3 n = c[0].normal, t = normalized(cross(n, test::random_unit(rng)));
-  const PairSetup s = make_setup(law, rho_s, rho_b); // no motion: the springs only turn; ρ_min = 2 mm
-  const Real f_n = laws::hertz_force(law.k_hertz, 2 * rho_s, c[0].overlap);
-  const Vec3 spring = 0.05 * law.friction * f_n * t; // well below the Coulomb limit
+  const Vec3 t = one.t;
+  const PairSetup &s = one.s;                                // no motion: the springs only turn; ρ_min = 2 mm
+  const Vec3 spring = 0.05 * one.law.friction * one.f_n * t; // well below the Coulomb limit
   const auto stored = [&] {
     ContactHistory h;
     h.begin_step();
