@@ -1,7 +1,7 @@
 #pragma once
 // ContactHistory: the state that persists for a feature contact between steps — the tangential
-// force and the contact's age — keyed by gids and feature ids, never by local indices, so it
-// survives neighbour-list rebuilds, sorting and (later) migration (DESIGN.md §3).
+// force, the contact's age and its last point — keyed by gids and feature ids, never by local
+// indices, so it survives neighbour-list rebuilds, sorting and migration (DESIGN.md §3).
 //
 // A step: begin_step(); claim(key) for every contact detected this step; for each, at(slot) gives
 // its stored state (zero at first touch; hand_over_unclaimed() offers a pair's vanished entries
@@ -12,6 +12,7 @@
 
 #include <compare>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "polydem/core/vec3.hpp"
@@ -55,7 +56,7 @@ public:
   template <class Take> void hand_over_unclaimed(Gid gid_a, Gid gid_b, Take take) {
     for (size_t k = pair_begin(gid_a, gid_b); k < keys_.size() && keys_[k].gid_a == gid_a && keys_[k].gid_b == gid_b;
          ++k)
-      if (alive_[k] == 0 && take(static_cast<const ContactState &>(states_[k]))) alive_[k] = 2;
+      if (alive_[k] == 0 && take(std::as_const(states_[k]))) alive_[k] = 2;
   }
   void end_step();
 

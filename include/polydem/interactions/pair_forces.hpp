@@ -10,10 +10,10 @@
 //   R_c = max(2ρ_min, √(A/π)),   F_n,k = w_k F_n(δ_k, δ̇_k; R_c) at c_k along n_k,
 //   a tangential spring per corner (its own history) with stiffness w_k K_t(Σ F_n,k, R_c) and
 //   Coulomb limit μ F_n,k: the patch resists sliding and twisting.
-// A contact's key names its features; when the touching moves on to other features (a vertex–face
-// contact becomes edge–edge, a patch corner crosses to another edge) the keys that vanished hand
-// their springs to the new ones, shared by normal force, so the friction of a lasting contact is
-// not reset by its description.
+// A contact's key names its features; when the same touching is named by other features (a
+// vertex–face contact becomes edge–edge, a patch corner crosses to another edge) a key that
+// vanished hands its spring to the new one at the same place (within the smaller dilation radius),
+// so the friction of a lasting contact is not reset by its description.
 // Σ w_k = 1, so a uniform overlap δ gives F_n(δ; R_c) and a uniform slip the tangential force of
 // one spring K_t(F_n, R_c), whatever N is; R_c follows the area.
 
@@ -52,7 +52,8 @@ ContactKey contact_key(Gid gid_a, Gid gid_b, const contact::FeatureContact &c);
 
 /// Evaluates every contact of one pair and stores their new states in `history`. A contact whose
 /// key is new takes over the tangential force of the pair's entries that no contact claimed this
-/// step (the same touching, described by other features: docs/theory.md §10). A pair (its gids) is
+/// step and whose last point lies within ρ of it (the same touching, described by other features:
+/// docs/theory.md §10). A pair (its gids) is
 /// evaluated once per step: the World's pair list holds each once.
 void pair_forces(std::span<const contact::FeatureContact> contacts, const PairSetup &setup, ContactHistory &history,
                  PairResult &out);
