@@ -15,6 +15,13 @@ ContactKey contact_key(Gid gid_a, Gid gid_b, const contact::FeatureContact &c) {
   return {gid_a, gid_b, static_cast<std::uint8_t>(c.kind_a), static_cast<std::uint8_t>(c.kind_b), c.id_a, c.id_b};
 }
 
+ContactKey pair_key(Gid gid_a, Gid gid_b) { return {gid_a, gid_b, kPairKeyKind, kPairKeyKind, -1, -1}; }
+
+ContactKey contact_key(Gid gid_a, Gid gid_b, std::span<const contact::FeatureContact> contacts, int k) {
+  if (contacts.size() == 1 && !contacts[0].face_face) return pair_key(gid_a, gid_b);
+  return contact_key(gid_a, gid_b, contacts[k]);
+}
+
 namespace {
 
 using contact::FeatureContact;
@@ -114,7 +121,7 @@ void tangential(std::span<const FeatureContact> contacts, int k, const PairSetup
   const FeatureContact &c = contacts[k];
   const laws::TangentialUpdate u = laws::update_tangential(w.spring[k], c.normal, -w.v_rel[k], w.k_t[k], s.dt,
                                                            s.law->friction, w.f_n[k], tangential_damping(s, w.k_t[k]));
-  history.update(w.slot[k], contact_key(s.gid_a, s.gid_b, c), {u.stored, w.age[k] + 1, c.lever_a});
+  history.update(w.slot[k], contact_key(s.gid_a, s.gid_b, contacts, k), {u.stored, w.age[k] + 1, c.lever_a});
   apply(out, -w.f_n[k] * c.normal + u.force, c.lever_a, c.lever_b);
 }
 
@@ -127,7 +134,7 @@ void pair_forces(std::span<const FeatureContact> contacts, const PairSetup &s, C
   w.n = static_cast<int>(contacts.size());
   for (int k = 0; k < w.n; ++k) {
     const FeatureContact &c = contacts[k];
-    w.slot[k] = history.claim(contact_key(s.gid_a, s.gid_b, c));
+    w.slot[k] = history.claim(contact_key(s.gid_a, s.gid_b, contacts, k));
     const ContactState st = history.at(w.slot[k]);
     w.spring[k] = st.tangential_force;
     w.age[k] = st.age;

@@ -174,6 +174,22 @@ Real World::elastic_energy() const {
   return e;
 }
 
+std::vector<interactions::ContactKey> World::feature_keys() const {
+  std::vector<interactions::ContactKey> keys;
+  for (size_t p = 0; p < pairs_.size(); ++p) {
+    const interactions::PairSetup s = pair_setup(pairs_[p].a, pairs_[p].b);
+    for (int k = contact_offsets_[p]; k < contact_offsets_[p + 1]; ++k)
+      keys.push_back(interactions::contact_key(s.gid_a, s.gid_b, contacts_buf_[k]));
+  }
+  for (size_t k = 0; k < wall_candidates_.size(); ++k) {
+    const interactions::PairSetup s = wall_setup(wall_candidates_[k][0], wall_candidates_[k][1]);
+    for (int c = wall_offsets_[k]; c < wall_offsets_[k + 1]; ++c)
+      keys.push_back(interactions::contact_key(s.gid_a, s.gid_b, wall_contacts_[c]));
+  }
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
 ContactCensus World::census() const {
   ContactCensus c;
   const auto count = [&c](std::span<const contact::FeatureContact> cs) {

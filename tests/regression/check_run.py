@@ -3,8 +3,10 @@
 
     check_run.py RUN_DIR PACKING_DIR
 
-cycles.csv has the deck's two cycles with a positive, growing permanent settlement and a finite,
-positive stiffness of a sane size; series.h5 holds the sleeper and the contact census; the packing
+cycles.csv has the deck's two cycles with a positive permanent settlement (below 50 mm) that does
+not fall back in the second cycle by more than the sleeper's vibration at F_min (0.1 mm: the thin
+bed locks under the sleeper once seated, and its second cycle adds -0.05 to +0.12 mm, small_bed.toml)
+and a finite, positive stiffness of a sane size; series.h5 holds the sleeper and the contact census; the packing
 met its thresholds and its achieved gradation is near the target. Exit 1 with the reason otherwise.
 """
 import csv
@@ -26,8 +28,8 @@ def main(run, packing):
         fail(f"expected 2 cycles in {run}/cycles.csv, got {len(rows)}")
     u = [float(r["permanent_mm"]) for r in rows]
     k = [float(r["stiffness_kN_per_mm"]) for r in rows]
-    if not (0 < u[0] < u[1]):
-        fail(f"permanent settlement not positive and growing: {u} mm")
+    if not (0 < u[0] < 50 and 0 < u[1] < 50 and u[1] >= u[0] - 0.1):
+        fail(f"permanent settlement not positive, or falling back by more than 0.1 mm: {u} mm")
     if not all(math.isfinite(x) and 0.05 < x < 1000 for x in k):
         fail(f"stiffness outside (0.05, 1000) kN/mm: {k}")
     if [int(r["cycle"]) for r in rows] != [1, 2]:

@@ -16,9 +16,10 @@
 // surface jumps between plane and cylinder), so U jumps by ~16 % of its value. (A second kind —
 // a feature pair within the detector's tolerance α of a normal-cone boundary reported besides
 // the exact closest pair — is gone since the detectors drop contacts accepted only through α
-// outside face–face contacts; it gave a drift of 7.3e-4.) Steps where a pair's set of contact
-// keys changes while the pair stays in contact are flagged (from World::history()) and their
-// energy changes summed as "jumps". Tolerances:
+// outside face–face contacts; it gave a drift of 7.3e-4.) Steps where the features of a pair's
+// contacts change while the pair stays in contact are flagged (from World::feature_keys(), not
+// the history, which keys a pair touching at one point by the pair) and their energy changes
+// summed as "jumps". Tolerances:
 //   • E itself drifts by ≤ 1e-4 E₀ over the 1e5 steps (the engine's target; measured 7.8e-5,
 //     of which −7.8e-5 from the jumps in 14 steps);
 //   • E less the jumps drifts by ≤ 1e-5 E₀ (a contact's onset or end inside a step leaves an
@@ -174,18 +175,18 @@ Record run_gas(const Gas &g, long steps) {
   const Vec3 p0 = momentum(*w);
   Record r;
   Real e_prev = e0;
-  std::vector<interactions::ContactKey> keys = w->history().keys();
+  std::vector<interactions::ContactKey> keys = w->feature_keys();
   for (long s = 1; s <= steps; ++s) {
     w->step();
     const Real e = total_energy(*w), de = (e - e_prev) / e0;
     e_prev = e;
-    if (contact_set_changed(keys, w->history().keys())) {
+    if (contact_set_changed(keys, w->feature_keys())) {
       r.jumps += de;
       ++r.flagged;
     } else {
       r.max_smooth_step = std::max(r.max_smooth_step, std::abs(de));
     }
-    keys = w->history().keys();
+    keys = w->feature_keys();
     for (const interactions::ContactState &c : w->history().states()) r.formed += c.age == 1;
     r.drift = std::max(r.drift, std::abs(e - e0) / e0);
     r.smooth_drift = std::max(r.smooth_drift, std::abs((e - e0) / e0 - r.jumps));

@@ -10,10 +10,15 @@
 //   R_c = max(2ρ_min, √(A/π)),   F_n,k = w_k F_n(δ_k, δ̇_k; R_c) at c_k along n_k,
 //   a tangential spring per corner (its own history) with stiffness w_k K_t(Σ F_n,k, R_c) and
 //   Coulomb limit μ F_n,k: the patch resists sliding and twisting.
-// A contact's key names its features; when the same touching is named by other features (a
-// vertex–face contact becomes edge–edge, a patch corner crosses to another edge) a key that
-// vanished hands its spring to the new one at the same place (within the smaller dilation radius),
-// so the friction of a lasting contact is not reset by its description.
+// Two convex bodies touch in one connected region. When that region is one point (a single
+// contact, not face–face) its spring is keyed by the pair, so it lasts while the pair touches
+// whichever features describe the point — in particular an edge lying on a face whose load rocks
+// from one end to the other (the see-saw of a line contact, docs/theory.md §10). Otherwise (the
+// corners of a face–face contact) a key names a contact's features; when the same touching is
+// named by other features (a patch corner crosses to another edge, a patch breaks up into a
+// single contact) a key that vanished hands its spring to the new one at the same place (within
+// the smaller dilation radius), so the friction of a lasting contact is not reset by its
+// description.
 // Σ w_k = 1, so a uniform overlap δ gives F_n(δ; R_c) and a uniform slip the tangential force of
 // one spring K_t(F_n, R_c), whatever N is; R_c follows the area.
 
@@ -47,8 +52,16 @@ struct PairResult {
   int worst = -1;             ///< the contact with that ratio
 };
 
-/// The history key of a pair's feature contact.
+/// The history key of a feature contact by its features.
 ContactKey contact_key(Gid gid_a, Gid gid_b, const contact::FeatureContact &c);
+/// The kind both halves of a pair key carry (no feature kind: those are 0–2).
+inline constexpr std::uint8_t kPairKeyKind = 3;
+/// The key of a pair touching at one point: the pair's, whatever features describe the point.
+ContactKey pair_key(Gid gid_a, Gid gid_b);
+/// The history key of contact k of a pair's contacts: pair_key when the pair has exactly one
+/// contact that is not face–face, its features' key otherwise (the corners of a face–face contact,
+/// or the rare pair with several single contacts).
+ContactKey contact_key(Gid gid_a, Gid gid_b, std::span<const contact::FeatureContact> contacts, int k);
 
 /// Evaluates every contact of one pair and stores their new states in `history`. A contact whose
 /// key is new takes over the tangential force of the pair's entries that no contact claimed this

@@ -228,6 +228,10 @@ public:
   /// Force-bearing contacts on each body in the last force evaluation, as (gid, count) sorted by
   /// gid, bodies without contacts left out (collective).
   std::vector<std::pair<Gid, int>> contacts_per_body() const;
+  /// Every feature contact of the last force evaluation on this rank, keyed by its features
+  /// (interactions::contact_key; the history keys a pair touching at one point by the pair
+  /// instead), sorted: which features touch, for diagnostics and tests.
+  std::vector<interactions::ContactKey> feature_keys() const;
 
 private:
   struct Shape;

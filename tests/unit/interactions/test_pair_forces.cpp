@@ -1,8 +1,9 @@
 // Per-contact forces (polydem/interactions/pair_forces.hpp, contact_radius.hpp): the contact radius
 // of each feature type in closed form; a vertex–face contact's normal force is the Hertz law with
 // R_c = 2ρ, pointing from B to A on A; the Mindlin tangential force with its history (created at
-// first touch, updated, with its dashpot while sticking, capped at μF_n; handed over to a lasting
-// contact's new keys at the same place); Newton's third law with torques on random
+// first touch, updated, with its dashpot while sticking, capped at μF_n; keyed by the pair for a
+// pair touching at one point, else handed over to a lasting contact's new keys at the same place);
+// Newton's third law with torques on random
 // stone pairs from the detector; and the face–face area rule: a uniform overlap gives F_n(δ; R_c(A)) whatever the
 // number of corners of the overlap polygon, whose weights sum to 1.
 
@@ -206,12 +207,9 @@ TEST(PairForces, TangentialForceHistoryCreatedAtFirstTouchUpdatedAndCapped) {
     const PairResult r = evaluate(c, s, h);
     ASSERT_EQ(h.size(), 1);
     const ContactKey key = h.keys()[0];
+    EXPECT_EQ(key, pair_key(s.gid_a, s.gid_b)); // a pair touching at one point: keyed by the pair
     EXPECT_EQ(key.gid_a, s.gid_a);
     EXPECT_EQ(key.gid_b, s.gid_b);
-    EXPECT_EQ(key.kind_a, static_cast<std::uint8_t>(FeatureKind::Vertex));
-    EXPECT_EQ(key.kind_b, static_cast<std::uint8_t>(FeatureKind::Face));
-    EXPECT_EQ(key.id_a, c[0].id_a);
-    EXPECT_EQ(key.id_b, c[0].id_b);
     const ContactState st = h.states()[0];
     EXPECT_EQ(st.age, step);
     // B moves along t relative to A: friction drags A along +t, growing by K_t Δt |u| a step.
@@ -258,7 +256,7 @@ TEST(PairForces, StoredTangentialForceIsTurnedIntoTheNewTangentPlane) {
   ContactHistory h; // a stored force partly out of the tangent plane (the contact frame turned)
   const Vec3 stored = 0.1 * f_n * normalized(t + 0.3 * n);
   h.begin_step();
-  h.update({3, 8, 0, 2, c[0].id_a, c[0].id_b}, {stored, 4});
+  h.update(pair_key(3, 8), {stored, 4});
   h.end_step();
   const PairResult r = evaluate(c, make_setup(law, rho_s, rho_b), h); // no motion
   const Vec3 f_t = h.states()[0].tangential_force;
@@ -268,7 +266,7 @@ TEST(PairForces, StoredTangentialForceIsTurnedIntoTheNewTangentPlane) {
 }
 
 // ---------------------------------------------------------------------------------------------------
-// Handover: a lasting contact described by other features keeps its spring
+// A lasting contact keeps its spring: by the pair's key (one point), by the handover (several)
 
 /// The same touching under other feature ids (as when the contact point moves on to a neighbour).
 FeatureContact renamed(FeatureContact c, int id_a, int id_b) {
@@ -297,7 +295,11 @@ struct OneContact {
   }
 };
 
-TEST(PairForces, ANewKeyOfALastingContactTakesOverItsSpringALostContactStartsAtZero) {
+TEST(PairForces, APairTouchingAtOnePointKeepsItsSpringWhicheverFeaturesAndWhereverThePointIs) {
+  // Two convex bodies touch in one region: a pair's single contact keeps its spring when other
+  // features describe it (a vertex–face contact turned edge–edge) and when it moves far along the
+  // pair (the other end of an edge lying on a face taking the load): only a step without contact
+  // ends it.
   const Real dt = 1e-6, speed = 1e-3;
   OneContact one(17, dt);
   const std::vector<FeatureContact> &c = one.c;
@@ -311,14 +313,21 @@ TEST(PairForces, ANewKeyOfALastingContactTakesOverItsSpringALostContactStartsAtZ
   ContactHistory h;
   for (int k = 0; k < 3; ++k) evaluate(c, s, h);
   EXPECT_LE(norm(h.states()[0].tangential_force - 3 * step), 1e-12 * norm(step));
-  // The next step names other features: the spring goes on (it would restart at one step's growth).
-  const std::vector<FeatureContact> other{renamed(c[0], c[0].id_a, c[0].id_b + 1)};
-  evaluate(other, s, h);
+  // Named by other features: the spring goes on (it would restart at one step's growth).
+  evaluate({renamed(c[0], c[0].id_a, c[0].id_b + 1)}, s, h);
   ASSERT_EQ(h.size(), 1);
-  EXPECT_EQ(h.keys()[0].id_b, c[0].id_b + 1);
+  EXPECT_EQ(h.keys()[0], pair_key(s.gid_a, s.gid_b));
   EXPECT_EQ(h.states()[0].age, 4);
   EXPECT_LE(norm(h.states()[0].tangential_force - 4 * step), 1e-12 * norm(step));
-  // A step without contact ends it: touching again, under either name, starts from zero.
+  // 2 cm along the pair (10 ρ) under yet other features: the same.
+  FeatureContact far = renamed(c[0], c[0].id_a, c[0].id_b + 2);
+  far.lever_a += 0.02 * t;
+  far.lever_b += 0.02 * t;
+  evaluate({far}, s, h);
+  ASSERT_EQ(h.size(), 1);
+  EXPECT_EQ(h.states()[0].age, 5);
+  EXPECT_LE(norm(h.states()[0].tangential_force - 5 * step), 1e-12 * norm(step));
+  // A step without contact ends it: touching again starts from zero.
   evaluate({}, s, h);
   EXPECT_EQ(h.size(), 0);
   evaluate(c, s, h);
@@ -326,7 +335,36 @@ TEST(PairForces, ANewKeyOfALastingContactTakesOverItsSpringALostContactStartsAtZ
   EXPECT_LE(norm(h.states()[0].tangential_force - step), 1e-12 * norm(step));
 }
 
-TEST(PairForces, AVanishedSpringGoesToTheNewContactAtItsPlaceNoneFartherThanTheRadius) {
+TEST(PairForces, APairsOnePointSpringGoesToTheNearerOfItsNewContactsAndBackWithinTheRadius) {
+  // From one contact (keyed by the pair) to two (keyed by their features: e.g. both ends of an edge
+  // lying exactly flat) and back: the spring follows the touching within ρ_min = 2 mm.
+  const OneContact one(19);
+  const std::vector<FeatureContact> &c = one.c;
+  ASSERT_EQ(c.size(), 1u);
+  const PairSetup &s = one.s; // no motion: the springs only turn
+  const Vec3 spring = 0.05 * one.law.friction * one.f_n * one.t;
+  ContactHistory h;
+  h.begin_step();
+  h.update(pair_key(s.gid_a, s.gid_b), {spring, 7, c[0].lever_a});
+  h.end_step();
+  FeatureContact near = renamed(c[0], c[0].id_a, 30), far = renamed(c[0], c[0].id_a, 31);
+  near.lever_a += 0.5e-3 * one.t;
+  far.lever_a += 15e-3 * one.t;
+  evaluate({near, far}, s, h);
+  ASSERT_EQ(h.size(), 2);
+  EXPECT_LE(norm(h.states()[0].tangential_force - spring), 1e-12 * norm(spring)); // id 30, the near one
+  EXPECT_EQ(h.states()[0].age, 8);
+  EXPECT_EQ(norm(h.states()[1].tangential_force), 0);
+  evaluate({near}, s, h); // back to one contact: the pair key takes the near one's spring
+  ASSERT_EQ(h.size(), 1);
+  EXPECT_EQ(h.keys()[0], pair_key(s.gid_a, s.gid_b));
+  EXPECT_LE(norm(h.states()[0].tangential_force - spring), 1e-12 * norm(spring));
+  EXPECT_EQ(h.states()[0].age, 9);
+}
+
+TEST(PairForces, AVanishedFeatureSpringGoesToTheNewContactAtItsPlaceNoneFartherThanTheRadius) {
+  // Entries keyed by features (a patch's corners, or one of a pair's several contacts) that no
+  // contact claims go to the nearest new contact within ρ_min, whatever its key.
   const OneContact one(18);
   const std::vector<FeatureContact> &c = one.c;
   ASSERT_EQ(c.size(), 1u);
@@ -354,7 +392,7 @@ TEST(PairForces, AVanishedSpringGoesToTheNewContactAtItsPlaceNoneFartherThanTheR
   EXPECT_EQ(h.states()[0].age, 1);
   EXPECT_LE(norm(h.states()[1].tangential_force - spring), 1e-12 * norm(spring));
   EXPECT_EQ(h.states()[1].age, 8);
-  // The only new key 2.5 mm away (beyond ρ_min): the old touching ended, the new one starts at zero.
+  // The only contact 2.5 mm away (beyond ρ_min): the old touching ended, the new one starts at zero.
   h = stored();
   evaluate({moved(42, 2.5e-3)}, s, h);
   ASSERT_EQ(h.size(), 1);
