@@ -1,8 +1,13 @@
 // Face–face grouping: the contacts of a pair whose features all lie on one face f_A of A and one
 // face f_B of B, with n_A(f_A) · n_B(f_B) ≤ −cos α, are the corners of the two faces' overlap
-// polygon. With three or more of them they form one face–face contact. Two convex bodies have at
-// most one such contact; the face pair gathering the most contacts wins (ties: lowest face ids).
+// polygon and form one face–face contact, however many they are, when that polygon has a part
+// where the overlap is positive (overlap_polygon.hpp gives each its share of that part). Two
+// convex bodies have at most one such contact; the face pair gathering the most contacts wins
+// (ties: lowest face ids).
 
+#include <cmath>
+
+#include "overlap_polygon.hpp"
 #include "pair_contacts.hpp"
 
 namespace polydem::contact::detail {
@@ -49,10 +54,44 @@ int count_on(const ContactBuffer &out, const PairContext &ctx, int fa, int fb) {
   return n;
 }
 
+/// The pressure patch of faces fa (A) and fb (B) (overlap_polygon.hpp): the faces' overlap
+/// polygon in fa's plane (A's scaled frame), cut at δ = 0, and the members' face–face data.
+/// Returns false when it carries no pressure.
+bool share_faces(const PairContext &ctx, int fa, int fb, std::span<FeatureContact *const> members) {
+  const Real sa = ctx.frame.sa, sb = ctx.frame.sb;
+  const Vec3 n = ctx.a.face_normals[fa], m = ctx.frame.dir_b_to_a(ctx.b.face_normals[fb]);
+  const Vec3 v0 = sa * ctx.a.vertices[ctx.a.face_vertices[ctx.a.face_offsets[fa]]];
+  OverlapPolygon poly;
+  for (int k = ctx.b.face_offsets[fb]; k < ctx.b.face_offsets[fb + 1] && poly.n < OverlapPolygon::kMax; ++k) {
+    const Vec3 q = ctx.frame.b_to_a(sb * ctx.b.vertices[ctx.b.face_vertices[k]]);
+    poly.p[poly.n] = q - dot(q - v0, n) * n;
+    poly.cut[poly.n++] = false;
+  }
+  for (int k = ctx.a.face_offsets[fa]; k < ctx.a.face_offsets[fa + 1]; ++k) {
+    const Vec3 t = ctx.a.half_edge_inward[k];
+    clip_polygon(poly, t, -dot(t, sa * ctx.a.vertices[ctx.a.face_vertices[k]]), false);
+  }
+  const Real area = polygon_area(poly, n);
+  if (!(area > 0)) return false;
+  // The gap along n from fa's plane to fb's at x is (q₀ − x)·m/(n·m); δ = reach − gap.
+  const Vec3 q0 = ctx.frame.b_to_a(sb * ctx.b.vertices[ctx.b.face_vertices[ctx.b.face_offsets[fb]]]);
+  const Real nm = dot(n, m);
+  const Vec3 g = m / nm;
+  const Real c = ctx.reach - dot(q0, m) / nm;
+  clip_polygon(poly, g, c, true);
+  Vec3 points[kMaxPairContacts], centre;
+  for (size_t k = 0; k < members.size(); ++k) points[k] = rotate_inv(ctx.pa.q, members[k]->lever_a);
+  PatchCut cut;
+  if (!share_patch(poly, n, g, c, area, std::span<const Vec3>(points, members.size()), members, centre, cut))
+    return false;
+  set_patch_blend(members, n, m, ctx.sin_tol, centre, cut, ctx.pa.q, ctx.pa.x, ctx.pb.x, true);
+  return true;
+}
+
 } // namespace
 
 void group_face_face(const PairContext &ctx, ContactBuffer &out) {
-  if (out.count < 3) return;
+  if (out.count < 1) return;
   int best = 0, best_fa = -1, best_fb = -1;
   for (int seed = 0; seed < out.count; ++seed) {
     const FeatureContact &c0 = out.contacts[seed];
@@ -69,14 +108,19 @@ void group_face_face(const PairContext &ctx, ContactBuffer &out) {
       });
     });
   }
-  if (best < 3) return;
+  if (best < 1) return;
+  FeatureContact *members[kMaxPairContacts];
+  int n = 0;
   for (int k = 0; k < out.count; ++k) {
     FeatureContact &c = out.contacts[k];
-    if (feature_on_face(ctx.a, c.kind_a, c.id_a, best_fa) && feature_on_face(ctx.b, c.kind_b, c.id_b, best_fb)) {
-      c.face_face = true;
-      c.face_a = best_fa;
-      c.face_b = best_fb;
-    }
+    if (feature_on_face(ctx.a, c.kind_a, c.id_a, best_fa) && feature_on_face(ctx.b, c.kind_b, c.id_b, best_fb))
+      members[n++] = &c;
+  }
+  if (!share_faces(ctx, best_fa, best_fb, std::span<FeatureContact *const>(members, static_cast<size_t>(n)))) return;
+  for (int k = 0; k < n; ++k) {
+    members[k]->face_face = true;
+    members[k]->face_a = best_fa;
+    members[k]->face_b = best_fb;
   }
 }
 

@@ -55,7 +55,8 @@ void finish_contacts(const PairContext &ctx, ContactBuffer &out);
 /// Removes the contacts accepted only through the tolerance α that are not part of a face–face
 /// contact (detector.hpp), keeping the order.
 void drop_tolerant_singles(ContactBuffer &out);
-/// Marks the contacts that lie on one antiparallel face pair, three or more, as a face–face contact.
+/// Marks the contacts that lie on one antiparallel face pair as a face–face contact (with the
+/// pressure patch of overlap_polygon.hpp) when the faces' overlap has a part where δ > 0.
 void group_face_face(const PairContext &ctx, ContactBuffer &out);
 
 /// Ids 0..kMaxCoreFeatures-1 (the reference's "every feature").

@@ -1,5 +1,6 @@
 #include "polydem/contact/wall_detector.hpp"
 
+#include "overlap_polygon.hpp"
 #include "pair_contacts.hpp"
 #include "polydem/contact/feature_tests.hpp"
 
@@ -31,24 +32,54 @@ void append_wall_contact(const CoreView &a, const Pose &pa, const Wall &wall, in
   c.lever_b = c.point - wall.point;
 }
 
-/// Marks the contacts as face–face when ≥ 3 lie on one face of A antiparallel to the wall.
-void group_wall_face(const CoreView &a, const Pose &pa, const Wall &wall, Real cos_tol, ContactBuffer &out) {
-  if (out.count < 3) return;
+/// Marks the contacts on one face of A antiparallel to the wall (within α) as one face–face
+/// contact, with their shares of the face's part where δ > 0 (overlap_polygon.hpp); the face
+/// with the most contacts wins (ties: the lowest id).
+void group_wall_face(const CoreView &a, const Pose &pa, const Wall &wall, Real reach, Real sin_tol, Real cos_tol,
+                     ContactBuffer &out) {
   const Vec3 n_body = rotate_inv(pa.q, wall.normal);
+  const auto on_face = [&](const FeatureContact &c, int f) {
+    for (int m = a.face_offsets[f]; m < a.face_offsets[f + 1]; ++m)
+      if (a.face_vertices[m] == c.id_a) return true;
+    return false;
+  };
+  int best = 0, best_f = -1;
   for (int f = 0; f < a.num_faces; ++f) {
     if (!(dot(a.face_normals[f], n_body) <= -cos_tol)) continue;
     int on = 0;
-    for (int k = 0; k < out.count; ++k)
-      for (int m = a.face_offsets[f]; m < a.face_offsets[f + 1]; ++m) on += a.face_vertices[m] == out.contacts[k].id_a;
-    if (on < 3) continue;
-    for (int k = 0; k < out.count; ++k)
-      for (int m = a.face_offsets[f]; m < a.face_offsets[f + 1]; ++m)
-        if (a.face_vertices[m] == out.contacts[k].id_a) {
-          out.contacts[k].face_face = true;
-          out.contacts[k].face_a = f;
-          out.contacts[k].face_b = 0;
-        }
+    for (int k = 0; k < out.count; ++k) on += on_face(out.contacts[k], f);
+    if (on > best) best = on, best_f = f;
+  }
+  if (best < 1) return;
+  const Vec3 nf = a.face_normals[best_f];
+  detail::OverlapPolygon poly;
+  for (int m = a.face_offsets[best_f]; m < a.face_offsets[best_f + 1] && poly.n < detail::OverlapPolygon::kMax; ++m) {
+    poly.p[poly.n] = scaled_vertex(a, pa.scale, a.face_vertices[m]);
+    poly.cut[poly.n++] = false;
+  }
+  const Real area = detail::polygon_area(poly, nf);
+  // Height above the plane h(x) = base + n_body·x (body frame); δ = reach − h.
+  const Real base = dot(wall.normal, pa.x - wall.point);
+  detail::clip_polygon(poly, -n_body, reach - base, true);
+  FeatureContact *members[kMaxPairContacts];
+  Vec3 points[kMaxPairContacts], centre;
+  int n = 0;
+  for (int k = 0; k < out.count; ++k)
+    if (on_face(out.contacts[k], best_f)) {
+      points[n] = scaled_vertex(a, pa.scale, out.contacts[k].id_a);
+      members[n++] = &out.contacts[k];
+    }
+  const auto count = static_cast<size_t>(n);
+  const std::span<FeatureContact *const> group(members, count);
+  detail::PatchCut cut;
+  if (!(area > 0) || !detail::share_patch(poly, nf, -n_body, reach - base, area, std::span<const Vec3>(points, count),
+                                          group, centre, cut))
     return;
+  detail::set_patch_blend(group, nf, n_body, sin_tol, centre, cut, pa.q, pa.x, wall.point, false);
+  for (int k = 0; k < n; ++k) {
+    members[k]->face_face = true;
+    members[k]->face_a = best_f;
+    members[k]->face_b = 0;
   }
 }
 
@@ -72,7 +103,7 @@ void detect_wall(const CoreView &a, const Pose &pa, const Wall &wall, const Dete
     if (h < reach && vertex_cone_accepts(a, i, toward_wall, opt.sin_tol()))
       append_wall_contact(a, pa, wall, i, h, !vertex_cone_accepts(a, i, toward_wall, kStrictConeSin), out);
   }
-  group_wall_face(a, pa, wall, opt.cos_tol(), out);
+  group_wall_face(a, pa, wall, reach, opt.sin_tol(), opt.cos_tol(), out);
   detail::drop_tolerant_singles(out);
 }
 

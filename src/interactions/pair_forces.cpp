@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "face_patch.hpp"
 #include "polydem/interactions/contact_radius.hpp"
 #include "polydem/laws/damping.hpp"
 #include "polydem/laws/tangential.hpp"
@@ -47,48 +46,107 @@ void apply(PairResult &out, const Vec3 &force_a, const Vec3 &lever_a, const Vec3
   out.torque_b -= cross(lever_b, force_a);
 }
 
-/// One step's laws of a pair, per contact k: its history slot and stored state (spring, age), its
-/// normal force and tangential stiffness, the relative velocity at its point. Plain arrays, left
-/// uninitialised: a pair has a few contacts of the 64 it may have.
+/// One step's laws of a pair, per contact k: its history slot and stored state (spring, age), the
+/// normal force that caps its friction and the part of it applied at its point, its tangential
+/// stiffness, the relative velocity at its point. Plain arrays, left uninitialised: a pair has a
+/// few contacts of the 64 it may have.
 struct PairWork {
   int n = 0;
   int slot[contact::kMaxPairContacts];
   Vec3 spring[contact::kMaxPairContacts];
   std::int64_t age[contact::kMaxPairContacts];
-  Real f_n[contact::kMaxPairContacts], k_t[contact::kMaxPairContacts];
+  Real f_n[contact::kMaxPairContacts], f_at[contact::kMaxPairContacts], k_t[contact::kMaxPairContacts];
   Vec3 v_rel[contact::kMaxPairContacts];
-  FacePatch patch; ///< the face–face contact's corners (patch.n = 0: none)
 };
 
-/// Normal forces and tangential stiffnesses: a single contact's K_t(F_n, R_c) of its type; a
-/// face–face contact's corners F_n,k = w_k F_n(δ_k; R_c(A)) and K_t,k = w_k K_t(Σ F_n, R_c(A)).
-void normal_forces(std::span<const FeatureContact> contacts, const PairSetup &s, PairWork &w) {
+/// R_c of a face–face contact: the radius of the disc of the overlap polygon's area A, never
+/// below 2ρ_min.
+Real patch_radius(const PairSetup &s, const FeatureContact &c) {
+  return std::max(2 * smallest_radius(s), std::sqrt(c.patch_area / std::numbers::pi_v<Real>));
+}
+
+/// The pressure's modulus C = k_H √R_c / A (N/m^3.5): p = C δ^{3/2}, so a uniform overlap over the
+/// whole polygon gives F_n(δ; R_c).
+Real patch_modulus(const PairSetup &s, const FeatureContact &c) {
+  return s.law->k_hertz * std::sqrt(patch_radius(s, c)) / c.patch_area;
+}
+
+Real hertz_energy(const PairSetup &s, Real r_c, Real overlap) {
+  return overlap > 0 ? Real(0.4) * s.law->k_hertz * std::sqrt(r_c) * overlap * overlap * std::sqrt(overlap) : Real(0);
+}
+
+/// A face–face corner's own law counts (with 1 − λ) where the detector would report it alone.
+bool counts_alone(const FeatureContact &c) { return !(c.face_face && c.tolerant); }
+
+/// The face–face contact's pressure (from its first corner c): F = C ∫δ^{3/2} dA at the pressure
+/// centre, on B along its face's normal (times the secant 1/|n_A·n_B|: the overlap is measured along
+/// A's normal), with the turn of B's plane that a gap change means (the twist C ∫δ^{3/2}·gap dA,
+/// gap = r_A + r_B − δ), applied with its blend λ; and the forces of λ's own change,
+/// (U_p − U_s) ∇λ — a torque through the faces' angle and a force at the middle of P₊'s cut
+/// through its area (U_p = C ∫δ^{5/2} dA · 2/5, U_s the corners' own energies) — so that the
+/// elastic forces are the gradient of λ U_p + (1 − λ) U_s. Returns F (before the blend).
+Real patch_pressure(std::span<const FeatureContact> contacts, const FeatureContact &c, const PairSetup &s,
+                    PairResult &out) {
+  const Real modulus = patch_modulus(s, c), f = modulus * c.patch_integral, reach = s.rho_a + s.rho_b;
+  const auto push = [&](Real force, Real gap_moment, const Vec3 &lever_a, const Vec3 &lever_b) {
+    apply(out, -force * c.patch_secant * c.patch_normal, lever_a, lever_b);
+    out.torque_b += gap_moment * c.patch_twist;
+    out.torque_a -= gap_moment * c.patch_twist;
+  };
+  push(c.blend * f, c.blend * modulus * (reach * c.patch_integral - c.patch_energy), c.patch_lever_a, c.patch_lever_b);
+  if (dot(c.blend_gradient, c.blend_gradient) > 0 || c.blend_line != 0) {
+    Real u_single = 0;
+    for (const FeatureContact &k : contacts)
+      if (k.face_face && counts_alone(k))
+        u_single += hertz_energy(s, contact_radius(k.type, k.kind_a, s.rho_a, s.rho_b), k.overlap);
+    const Real excess = Real(0.4) * modulus * c.patch_energy - u_single;
+    out.torque_a += excess * c.blend_gradient;
+    out.torque_b -= excess * c.blend_gradient;
+    push(excess * c.blend_line, excess * c.blend_line * reach, c.line_lever_a, c.line_lever_b);
+  }
+  return f;
+}
+
+/// The patch's dashpot β √(m* K₊) δ₊^{1/4} (N·s/m): that of a uniform overlap
+/// δ₊ = (∫δ^{3/2} dA / A₊)^{2/3} with the stiffness C A₊ of P₊, so a uniform approach is damped as
+/// one Hertz contact F_n(δ; R_c) is. Each corner takes its share w_k of it with its own overlap
+/// rate, so the patch's rocking is damped too.
+Real patch_dashpot(const FeatureContact &c, const PairSetup &s) {
+  const Real stiffness = patch_modulus(s, c) * c.patch_positive_area;
+  const Real overlap = std::cbrt(c.patch_integral * c.patch_integral / (c.patch_positive_area * c.patch_positive_area));
+  return s.law->beta * std::sqrt(s.m_eff * stiffness) * std::sqrt(std::sqrt(overlap));
+}
+
+/// Normal forces and tangential stiffnesses: a single contact's F_n(δ; R_c) and K_t(F_n, R_c) of
+/// its type. A face–face corner k: the pressure F acts at its centre (patch_pressure); at the
+/// corner act λ w_k times the dashpot's force (never pulling more than λ w_k F) and (1 − λ) times
+/// its own law; its friction is capped by λ w_k F plus those, with stiffness
+/// λ w_k K_t(F, R_c(A)) + (1 − λ) K_t of its own law.
+void normal_forces(std::span<const FeatureContact> contacts, const PairSetup &s, PairWork &w, PairResult &out) {
+  Real f_patch = 0, k_patch = 0, dashpot = 0;
   bool patch_done = false;
   for (int k = 0; k < w.n; ++k) {
     const FeatureContact &c = contacts[k];
-    if (c.face_face) {
-      if (patch_done) continue;
-      patch_done = true;
-      make_face_patch(contacts, w.patch);
-      const Real r_c = std::max(2 * smallest_radius(s), std::sqrt(w.patch.area / std::numbers::pi_v<Real>));
-      Real f_total = 0;
-      for (int j = 0; j < w.patch.n; ++j) {
-        const int i = w.patch.index[j];
-        w.v_rel[i] = relative_velocity(s, contacts[i].lever_a, contacts[i].lever_b);
-        w.f_n[i] =
-            w.patch.weight[j] * laws::damped_hertz_force(s.law->k_hertz, r_c, s.law->beta, s.m_eff, contacts[i].overlap,
-                                                         -dot(w.v_rel[i], contacts[i].normal));
-        f_total += w.f_n[i];
-      }
-      const Real k_patch = laws::mindlin_stiffness_effective(s.law->g_star, s.law->e_star, f_total, r_c);
-      for (int j = 0; j < w.patch.n; ++j) w.k_t[w.patch.index[j]] = w.patch.weight[j] * k_patch;
-      continue;
-    }
-    const Real r_c = contact_radius(c.type, c.kind_a, s.rho_a, s.rho_b);
     w.v_rel[k] = relative_velocity(s, c.lever_a, c.lever_b);
-    w.f_n[k] =
-        laws::damped_hertz_force(s.law->k_hertz, r_c, s.law->beta, s.m_eff, c.overlap, -dot(w.v_rel[k], c.normal));
-    w.k_t[k] = laws::mindlin_stiffness_effective(s.law->g_star, s.law->e_star, w.f_n[k], r_c);
+    if (c.face_face && !patch_done) {
+      patch_done = true;
+      f_patch = patch_pressure(contacts, c, s, out);
+      k_patch = laws::mindlin_stiffness_effective(s.law->g_star, s.law->e_star, f_patch, patch_radius(s, c));
+      dashpot = patch_dashpot(c, s);
+    }
+    const Real blend = c.face_face ? c.blend : Real(0);
+    Real f_single = 0, k_single = 0;
+    if (blend < 1 && counts_alone(c)) {
+      const Real r_c = contact_radius(c.type, c.kind_a, s.rho_a, s.rho_b);
+      f_single =
+          laws::damped_hertz_force(s.law->k_hertz, r_c, s.law->beta, s.m_eff, c.overlap, -dot(w.v_rel[k], c.normal));
+      k_single = laws::mindlin_stiffness_effective(s.law->g_star, s.law->e_star, f_single, r_c);
+    }
+    const Real share = blend * c.weight;
+    const Real damping = share > 0 ? std::max(-share * f_patch, share * dashpot * -dot(w.v_rel[k], c.normal)) : Real(0);
+    w.f_at[k] = damping + (1 - blend) * f_single;
+    w.f_n[k] = share * f_patch + w.f_at[k];
+    w.k_t[k] = share * k_patch + (1 - blend) * k_single;
   }
 }
 
@@ -115,14 +173,14 @@ void hand_over(std::span<const FeatureContact> contacts, const PairSetup &s, Con
 }
 
 /// Contact k's tangential force from its stored state (Coulomb limit μ F_n,k); stores the new
-/// state and applies the contact's force.
+/// state and applies the contact's force (its own normal part and the tangential force).
 void tangential(std::span<const FeatureContact> contacts, int k, const PairSetup &s, ContactHistory &history,
                 PairWork &w, PairResult &out) {
   const FeatureContact &c = contacts[k];
   const laws::TangentialUpdate u = laws::update_tangential(w.spring[k], c.normal, -w.v_rel[k], w.k_t[k], s.dt,
                                                            s.law->friction, w.f_n[k], tangential_damping(s, w.k_t[k]));
   history.update(w.slot[k], contact_key(s.gid_a, s.gid_b, contacts, k), {u.stored, w.age[k] + 1, c.lever_a});
-  apply(out, -w.f_n[k] * c.normal + u.force, c.lever_a, c.lever_b);
+  apply(out, -w.f_at[k] * c.normal + u.force, c.lever_a, c.lever_b);
 }
 
 } // namespace
@@ -145,38 +203,27 @@ void pair_forces(std::span<const FeatureContact> contacts, const PairSetup &s, C
       out.worst = k;
     }
   }
-  normal_forces(contacts, s, w);
+  normal_forces(contacts, s, w, out);
   hand_over(contacts, s, history, w);
-  // In the contacts' order; the face–face contact's corners in polygon order, at its first corner.
-  bool patch_done = false;
+  bool patch_counted = false;
   for (int k = 0; k < w.n; ++k) {
-    if (!contacts[k].face_face) {
-      tangential(contacts, k, s, history, w, out);
-      ++out.contacts;
-    } else if (!patch_done) {
-      for (int j = 0; j < w.patch.n; ++j) tangential(contacts, w.patch.index[j], s, history, w, out);
-      patch_done = true;
-      ++out.contacts;
-    }
+    tangential(contacts, k, s, history, w, out);
+    if (!contacts[k].face_face || !patch_counted) ++out.contacts;
+    patch_counted = patch_counted || contacts[k].face_face;
   }
 }
 
 Real pair_elastic_energy(std::span<const FeatureContact> contacts, const PairSetup &s) {
-  const auto energy = [&](Real r_c, Real overlap) {
-    return overlap > 0 ? Real(0.4) * s.law->k_hertz * std::sqrt(r_c) * overlap * overlap * std::sqrt(overlap) : Real(0);
-  };
   Real e = 0;
   bool patch_done = false;
   for (const FeatureContact &c : contacts) {
-    if (!c.face_face) {
-      e += energy(contact_radius(c.type, c.kind_a, s.rho_a, s.rho_b), c.overlap);
-    } else if (!patch_done) {
-      FacePatch patch;
-      make_face_patch(contacts, patch);
-      const Real r_c = std::max(2 * smallest_radius(s), std::sqrt(patch.area / std::numbers::pi_v<Real>));
-      for (int k = 0; k < patch.n; ++k) e += patch.weight[k] * energy(r_c, contacts[patch.index[k]].overlap);
+    const Real blend = c.face_face ? c.blend : Real(0);
+    if (c.face_face && !patch_done) {
       patch_done = true;
+      e += blend * Real(0.4) * patch_modulus(s, c) * c.patch_energy;
     }
+    if (blend < 1 && counts_alone(c))
+      e += (1 - blend) * hertz_energy(s, contact_radius(c.type, c.kind_a, s.rho_a, s.rho_b), c.overlap);
   }
   return e;
 }

@@ -1,7 +1,7 @@
-// Face–face contacts against the area rule's closed form (pair_forces.hpp). Two parallel faces
-// with a uniform overlap δ whose overlap polygon has area A carry one contact of total force
-//   F = k_H √R_c δ^{3/2},   R_c = max(2 ρ_min, √(A/π)),
-// whatever the number N of the polygon's corners (Σ w_k = 1). The areas, in closed form:
+// Face–face contacts against the pressure patch's closed form (pair_forces.hpp). Two parallel
+// faces with a uniform overlap δ whose overlap polygon has area A carry one contact of total force
+//   F = C ∫δ^{3/2} dA = k_H √R_c δ^{3/2},   C = k_H √R_c / A,   R_c = max(2 ρ_min, √(A/π)),
+// whatever the number N of the polygon's corners. The areas, in closed form:
 //   • square (core edge a) on a square shifted by (dx, dy), parallel: A = (a − dx)(a − dy), N = 4;
 //   • square on a concentric square turned by ψ ∈ (0, π/2) about the normal: each side of the
 //     turned square cuts one corner of the other off as a right triangle with legs
@@ -52,7 +52,7 @@ Real turned_square_overlap(Real a, Real psi) {
   return a * a - 2 * u * v;
 }
 
-/// The area rule's total force for overlap δ and overlap area A.
+/// The pressure patch's total force for a uniform overlap δ over the overlap area A.
 Real area_rule_force(Real k_hertz, Real overlap, Real area) {
   const Real r_c = std::max(2 * kRadius, std::sqrt(area / kPi));
   return k_hertz * std::sqrt(r_c) * overlap * std::sqrt(overlap);

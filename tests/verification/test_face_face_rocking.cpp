@@ -4,17 +4,16 @@
 // E = ½mv² + ½ω·Iω + m g z + U (U = World::elastic_energy()) must stay at E₀ up to the
 // integrator's bounded error and the jumps of U where contacts change.
 //
-// **This test fails today; it is the acceptance test for a face–face rule whose forces change
-// continuously as the overlap polygon's corners come and go** (label long, not in CI). The area
-// rule (docs/theory.md §10) weights each corner by its share of the polygon's area, so when the
-// lifting edge's corners leave, the hinge corners' weights jump (1/4 of the patch's force at
-// R_c = √(A/π) to a whole vertex–face force at 2ρ each: ~2.4× up), and back when they land. The
-// force is then no gradient of a potential, and the rocking gains energy every cycle: measured
-// (2026-12-15, dt = 2e-7 s, 0.4 s) with ω₀ = 0.2, 0.5, 1 rad/s (initial rotational energy 6.8e-8,
-// 4.2e-7, 1.7e-6 J) gains of 1.5e-6, 2.8e-6, 1.2e-6 J, the cube ending up hopping (its centre up to
-// 8 μm above rest, no contact at times). Inside the patch (ω₀ = 0.05 rad/s, no corner lifting)
-// energy is conserved to 1e-14 J. In a ballast bed the same pumping keeps the sleeper vibrating at
-// ~200 Hz (docs/ballast.md §9). Bound: a gain below 10 % of the initial rotational energy.
+// It guards the face–face rule's continuity (docs/theory.md §10, label long, not in CI: 6 × 10⁶
+// steps). The area rule that came before it weighted each corner by its share of the polygon's
+// area, so when the lifting edge's corners left, the hinge corners' force jumped ~2.4× and back
+// when they landed: no potential, and the rocking gained energy every cycle — measured
+// (2026-12-15, dt = 2e-7 s, 0.4 s) with ω₀ = 0.2, 0.5, 1 rad/s (initial rotational energy 6.6e-9,
+// 4.2e-8, 1.7e-7 J) gains of 2.2e-8, 5.2e-7, 2.2e-6 J, the cube ending up hopping. The pressure
+// patch (the overlap polygon cut at δ = 0, its forces the exact gradient of its energy, blended
+// into the corners' own laws by the faces' angle and the patch's share of the polygon) keeps the
+// energy to 1e-14 / 1e-12 / 1e-11 J over the same 0.4 s. Bound: a gain below 10 % of the initial
+// rotational energy.
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // when tan θ ≤ μ, else it slides with
 //   a = g (sin θ − μ cos θ)
 // down the slope. The block is a sphero-cube (core edge 20 mm, dilation r = 2 mm, granite,
-// e = 0.3, μ = 0.5) resting face-down, one face–face contact (four corners, the area rule of
+// e = 0.3, μ = 0.5) resting face-down, one face–face contact (four corners, the pressure patch of
 // pair_forces.hpp), placed at the static overlap of its normal load. The incline is either the
 // floor z = 0 under gravity tilted by θ (equivalent: only the angle between g and the wall normal
 // matters) or a wall tilted by θ under vertical g with the block rotated to match.
@@ -68,7 +68,7 @@ Real block_mass() {
 }
 
 /// The static overlap of the block face-down under the normal load m g cos θ (uniform over the
-/// face: F = k_H √R_c δ^{3/2} with the area rule's R_c = max(2r, √(A/π)), A = edge²).
+/// face: F = k_H √R_c δ^{3/2} with the patch's R_c = max(2r, √(A/π)), A = edge²).
 Real static_overlap(Real cos_theta) {
   const Real r_c = std::max(2 * kRadius, kEdge / std::sqrt(std::numbers::pi_v<Real>));
   const Real k = laws::hertz_modulus(granite().shear_modulus, granite().poisson) * std::sqrt(r_c);

@@ -3,8 +3,9 @@
 // A feature is a vertex, edge or face of a core. Each contact names one feature of A and one of B;
 // its type is the unordered pair of kinds: vertex–vertex, vertex–edge, edge–edge, vertex–face.
 // Contacts whose features lie on a pair of antiparallel faces (within the detector's angular
-// tolerance), three or more of them, form one face–face contact (the corners of the faces'
-// overlap polygon); each then carries face_face = true and the two face ids.
+// tolerance α) form one face–face contact (the corners of the faces' overlap polygon P) when the
+// part P₊ of P where the overlap is positive has an area; each then carries face_face = true, the
+// two face ids and the patch's integrals over P₊ (overlap_polygon.hpp, docs/theory.md §10).
 // Geometry in the world frame: normal n (unit, from A to B), overlap δ = r_A + r_B − d ≥ 0 with d
 // the core distance, contact point midway through the overlap, lever arms from the mass centres.
 
@@ -26,11 +27,25 @@ struct FeatureContact {
   bool face_face = false;
   bool tolerant = false;        ///< accepted only through the angular tolerance α (kept only in a face–face contact)
   int face_a = -1, face_b = -1; ///< the face–face contact's faces, -1 otherwise
-  Vec3 normal{0, 0, 0};         ///< unit, world frame, from A to B
-  Real distance = 0;            ///< core distance d (m)
-  Real overlap = 0;             ///< δ = r_A + r_B − d (m)
-  Vec3 point{0, 0, 0};          ///< world frame (m)
-  Vec3 lever_a{0, 0, 0}, lever_b{0, 0, 0}; ///< point − centre of A, of B (m)
+  /// Face–face only (every corner carries the same patch data, but its own weight):
+  Real weight = 0;              ///< the corner's share of the patch's friction (Σ = 1 over the corners)
+  Real blend = 0;               ///< λ: the pressure's part of the forces (the corners' own laws' 1 − λ)
+  Vec3 blend_gradient{0, 0, 0}; ///< ∂λ/∂φ_B (1/rad, world) through the faces' angle
+  Real blend_line = 0;          ///< ∂λ/∂δ (1/m) through A₊, at the middle of P₊'s cut at δ = 0
+  Vec3 line_lever_a{0, 0, 0}, line_lever_b{0, 0, 0}; ///< that point − centre of A, of B (m)
+  Real patch_area = 0;                               ///< area A of P (m²)
+  Real patch_positive_area = 0;                      ///< area A₊ of P₊ (m²)
+  Real patch_integral = 0;                           ///< ∫_P₊ δ^{3/2} dA (m^3.5)
+  Real patch_energy = 0;                             ///< ∫_P₊ δ^{5/2} dA (m^4.5)
+  Vec3 patch_normal{0, 0, 0}; ///< unit, world: the pressure's direction on B (B's face normal, reversed)
+  Real patch_secant = 1;      ///< 1/|n_A·n_B| (pairs: the overlap is measured along A's normal; walls 1)
+  Vec3 patch_twist{0, 0, 0};  ///< pairs: −(n_B × n_A)/(n_A·n_B) (world), the turn of B's plane under a gap
+  Vec3 patch_lever_a{0, 0, 0}, patch_lever_b{0, 0, 0}; ///< the pressure centre − centre of A, of B (m)
+  Vec3 normal{0, 0, 0};                                ///< unit, world frame, from A to B
+  Real distance = 0;                                   ///< core distance d (m)
+  Real overlap = 0;                                    ///< δ = r_A + r_B − d (m)
+  Vec3 point{0, 0, 0};                                 ///< world frame (m)
+  Vec3 lever_a{0, 0, 0}, lever_b{0, 0, 0};             ///< point − centre of A, of B (m)
 };
 
 enum class DetectStatus : std::uint8_t {

@@ -5,7 +5,7 @@
 // h = n·(x_i − p₀), touches when h < r_A + r_W and −n is within α of i's normal cone (i is an
 // extreme point of the core towards the wall). Edges and faces parallel to the wall are covered
 // by their vertices (a vertex accepted only through α is kept only in a face–face contact, as for
-// particle pairs); three or more contacts on one face antiparallel to n form a face–face
+// particle pairs); the contacts on one face antiparallel to n (within α) form a face–face
 // contact. Output as for particle pairs with B = the wall: kind_b = Face, id_b = 0, normal −n
 // (from the particle to the wall); lever_b is measured from p₀. A core reaching the wall's plane
 // (h ≤ 0) is reported as CoresIntersect.

@@ -11,7 +11,7 @@
 //   edge–edge       crossed cylinders ρ_a, ρ_b: R* = √(ρ_a ρ_b) (the perpendicular crossing;
 //                                           parallel edges are vertex contacts by construction)
 //   vertex–face     sphere ρ_v on a plane:   R* = ρ_v
-// Face–face contacts use the area rule of pair_forces.hpp instead.
+// Face–face contacts use the pressure patch of pair_forces.hpp instead (blended with these).
 
 #include <cmath>
 

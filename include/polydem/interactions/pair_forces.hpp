@@ -5,11 +5,20 @@
 //   δ̇ = −v_rel·n,   F_n = max(0, K δ^{3/2} + β √(m K) δ^{1/4} δ̇),  K = k_H √R_c  (damping.hpp)
 //   F_t ← R(F_t) − K_t Δt v_t,  v_t the tangential part of −v_rel,  |F_t| ≤ μ F_n  (tangential.hpp)
 //   force on A: −F_n n + F_t;  on B the opposite; torques about each mass centre.
-// A face–face contact (N ≥ 3 corners c_k of the faces' overlap polygon, area A) is one contact:
-//   w_k = the corner's share of A (half the two fan triangles centroid–c_{k−1}–c_k, c_k–c_{k+1}),
-//   R_c = max(2ρ_min, √(A/π)),   F_n,k = w_k F_n(δ_k, δ̇_k; R_c) at c_k along n_k,
-//   a tangential spring per corner (its own history) with stiffness w_k K_t(Σ F_n,k, R_c) and
-//   Coulomb limit μ F_n,k: the patch resists sliding and twisting.
+// A face–face contact (the corners c_k of the faces' overlap polygon P, area A, and the detector's
+// integrals over P₊, the part of P where δ > 0: contact/overlap_polygon.hpp) is a pressure patch:
+//   p = C δ^{3/2},  C = k_H √R_c / A,  R_c = max(2ρ_min, √(A/π)),  U_p = C ∫_P₊ δ^{5/2} dA · 2/5,
+//   F = C ∫_P₊ δ^{3/2} dA at the pressure centre, along B's face normal (the exact gradient of U_p);
+// blended with the corners' own laws (U_s, the corners the detector would report alone) as
+//   E = λ U_p + (1 − λ) U_s,  λ = λ_θ(angle of the faces) λ_A(A₊/A)  (1 for flat, full contact),
+// with the forces of λ's own change, so the elastic forces are exactly −∇E (tested by differences)
+// and change continuously as corners lift, land, or the faces tilt apart. Each corner keeps a
+// tangential spring (its own history) with its share w_k of the pressure: stiffness
+// λ w_k K_t(F, R_c) + (1 − λ) K_t,k(single), Coulomb limit μ (λ w_k F + its own part), and a
+// dashpot λ w_k β √(m* C A₊) δ₊^{1/4} on its own overlap rate: the patch resists sliding and
+// twisting and its rocking is damped. A uniform overlap over the whole of P gives F_n(δ; R_c)
+// and a uniform slip the tangential force of one spring K_t(F_n, R_c), whatever the number of
+// corners.
 // Two convex bodies touch in one connected region. When that region is one point (a single
 // contact, not face–face) its spring is keyed by the pair, so it lasts while the pair touches
 // whichever features describe the point — in particular an edge lying on a face whose load rocks
@@ -19,8 +28,6 @@
 // single contact) a key that vanished hands its spring to the new one at the same place (within
 // the smaller dilation radius), so the friction of a lasting contact is not reset by its
 // description.
-// Σ w_k = 1, so a uniform overlap δ gives F_n(δ; R_c) and a uniform slip the tangential force of
-// one spring K_t(F_n, R_c), whatever N is; R_c follows the area.
 
 #include <span>
 

@@ -1,250 +1,201 @@
-// The face–face area rule (polydem/interactions/pair_forces.hpp): a uniform overlap gives
-// F_n(δ; R_c(A)) whatever the number of corners of the overlap polygon, R_c from its area, and the
-// corner weights are positive and sum to 1.
+// The face–face rule (polydem/interactions/pair_forces.hpp): the pressure patch's elastic forces
+// and torques are the gradient of the pair's elastic energy (pair_elastic_energy), checked by
+// central differences of the energy on random poses of a stone's face on a large slab's face,
+// tilted by 0–1.5 α (pure pressure, the blends, single contacts) and overlapping by up to a few
+// tenths of the dilation radius (P₊ the whole face, a part of it, a corner). With e = 1 and μ = 0
+// the law has no damping and no friction, so the forces are elastic alone.
+//
+// The same for a stone's face on a wall (detect_wall), differentiating by the stone's pose.
+//
+// Tolerance 1e-5 relative (forces; torques relative to the force times the stone's size): the law
+// is the exact gradient (measured ~1e-7, the differences' own error); a missing term of the
+// gradient — the secant or the twist of B's plane, the blends' own forces — is 1e-4 to 5e-2. The
+// differences: steps 1e-9 m and 1e-8 rad, and a pose is used only where they agree with 4× the
+// steps to 1e-4 (no contact starts or ends, no tolerant corner turns strict in between).
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
-#include "face_patch.hpp"
 #include "pair_forces_fixture.hpp"
-#include "polydem/laws/normal.hpp"
+#include "polydem/contact/wall_detector.hpp"
+#include "polydem/geometry/factories.hpp"
+#include "polydem/geometry/voronoi.hpp"
 #include "random_pose.hpp"
 
 using namespace polydem;
 using namespace polydem::interactions;
-using contact::ContactType;
 using contact::FeatureContact;
-using contact::FeatureKind;
+using test::Body;
+using test::detect;
 using test::evaluate;
 using test::granite_law;
 using test::make_setup;
 
 namespace {
 
-constexpr Real kPi = std::numbers::pi_v<Real>;
+geometry::ShapeTemplate stone(int k, Real diameter) {
+  geometry::VoronoiOptions opt;
+  opt.seed = 7;
+  opt.count = 6;
+  const geometry::ShapeTemplate unit = geometry::voronoi_shapes(opt)[k];
+  geometry::ConvexCore core = unit.core;
+  for (Vec3 &v : core.vertices) v = diameter * v;
+  return geometry::make_template("stone", core, diameter * unit.radius);
+}
 
-Real rel(Real got, Real want) { return std::abs(got - want) / std::abs(want); }
+/// Unit vector ⊥ n.
+Vec3 perpendicular(const Vec3 &n, test::Rng &rng) {
+  const Vec3 r = test::random_unit(rng);
+  return normalized(r - dot(r, n) * n);
+}
 
-// ---------------------------------------------------------------------------------------------------
-// Face–face: the area rule
-
-struct Polygon {
-  std::vector<Vec3> corners; ///< in the plane z = 0 of the patch frame
+struct Gradient {
+  Vec3 force, torque; ///< −∂E/∂x, −∂E/∂φ of the pose differentiated (the force and torque on it)
+  bool smooth;
 };
 
-/// Shoelace area of a convex polygon given in any order (sorted about its vertex mean).
-Real convex_area(std::vector<Vec3> p) {
-  Vec3 m{0, 0, 0};
-  for (const Vec3 &c : p) m += c;
-  m = m / static_cast<Real>(p.size());
-  std::sort(p.begin(), p.end(), [&](const Vec3 &x, const Vec3 &y) {
-    return std::atan2(x.y - m.y, x.x - m.x) < std::atan2(y.y - m.y, y.x - m.x);
-  });
-  Real a = 0;
-  for (size_t k = 0; k < p.size(); ++k) {
-    const Vec3 &u = p[k], &v = p[(k + 1) % p.size()];
-    a += u.x * v.y - v.x * u.y;
-  }
-  return std::abs(a) / 2;
-}
-
-/// The face–face corner contacts of a flat polygon posed by (q, origin), uniform overlap δ; A's
-/// centre below the plane, B's above; corners handed over in a shuffled order.
-std::vector<FeatureContact> patch_contacts(const std::vector<Vec3> &poly, const Quat &q, const Vec3 &origin,
-                                           Real overlap, test::Rng &rng) {
-  const Vec3 n = rotate(q, Vec3{0, 0, 1});
-  const Vec3 xa = origin - 0.011 * n + rotate(q, Vec3{0.001, -0.002, 0}), xb = origin + 0.013 * n;
-  std::vector<FeatureContact> out;
-  for (size_t k = 0; k < poly.size(); ++k) {
-    FeatureContact c;
-    c.kind_a = k % 2 ? FeatureKind::Vertex : FeatureKind::Edge;
-    c.kind_b = k % 2 ? FeatureKind::Face : FeatureKind::Edge;
-    c.type = k % 2 ? ContactType::VertexFace : ContactType::EdgeEdge;
-    c.id_a = static_cast<int>(k);
-    c.id_b = static_cast<int>(2 * k);
-    c.face_face = true;
-    c.face_a = 4;
-    c.face_b = 1;
-    c.normal = n;
-    c.overlap = overlap;
-    c.point = origin + rotate(q, poly[k]);
-    c.lever_a = c.point - xa;
-    c.lever_b = c.point - xb;
-    out.push_back(c);
-  }
-  for (size_t k = out.size() - 1; k > 0; --k)
-    std::swap(out[k], out[static_cast<size_t>(test::uniform(rng, 0, static_cast<Real>(k + 1) - 1e-9))]);
-  return out;
-}
-
-std::vector<Vec3> square(Real side) {
-  const Real h = side / 2;
-  return {{-h, -h, 0}, {h, -h, 0}, {h, h, 0}, {-h, h, 0}};
-}
-
-/// The square with 1–3 extra corners at random places along each side (collinear).
-std::vector<Vec3> square_with_extra_corners(Real side, test::Rng &rng) {
-  const std::vector<Vec3> sq = square(side);
-  std::vector<Vec3> out;
-  for (int k = 0; k < 4; ++k) {
-    out.push_back(sq[k]);
-    const int extra = 1 + static_cast<int>(test::uniform(rng, 0, 3 - 1e-9));
-    std::vector<Real> t;
-    for (int e = 0; e < extra; ++e) t.push_back(test::uniform(rng, 0.05, 0.95));
-    std::sort(t.begin(), t.end());
-    for (const Real s : t) out.push_back(sq[k] + s * (sq[(k + 1) % 4] - sq[k]));
-  }
-  return out;
-}
-
-/// The regular octagon of area `area`, turned by `angle` in its plane.
-std::vector<Vec3> octagon(Real area, Real angle) {
-  const Real r = std::sqrt(area / (2 * std::sqrt(2.0))); // area = 2√2 r² (circumradius r)
-  std::vector<Vec3> out;
-  for (int k = 0; k < 8; ++k) out.push_back({r * std::cos(angle + k * kPi / 4), r * std::sin(angle + k * kPi / 4), 0});
-  return out;
-}
-
-/// Total normal force of a pair's face–face contact at zero relative velocity.
-Real patch_force(const std::vector<FeatureContact> &c, const laws::PairLaw &law, Real rho) {
-  ContactHistory h;
-  const PairResult r = evaluate(c, make_setup(law, rho, rho), h);
-  EXPECT_EQ(r.contacts, 1); // one contact, whatever the number of corners
-  EXPECT_LE(norm(r.force_a + dot(-r.force_a, c[0].normal) * c[0].normal), 1e-15 * norm(r.force_a)); // no friction
-  return -dot(r.force_a, c[0].normal);
-}
-
-TEST(FaceFaceAreaRule, UniformOverlapForceIsIndependentOfTheNumberOfCorners) {
-  const laws::PairLaw law = granite_law();
-  const Real side = 0.02, rho = 1e-4, overlap = 1.5e-5, area = side * side;
-  const Real r_c = std::sqrt(area / kPi);
-  ASSERT_GT(r_c, 2 * rho); // the area, not the radius, sets R_c here
-  const Real want = laws::hertz_force(law.k_hertz, r_c, overlap);
-  test::Rng rng(21);
-  for (int trial = 0; trial < 10; ++trial) {
-    const Quat q = test::random_rotation(rng);
-    const Vec3 origin = test::random_in_ball(rng, 1);
-    const std::vector<Vec3> shapes[3] = {square(side), square_with_extra_corners(side, rng),
-                                         octagon(area, test::uniform(rng, 0, kPi))};
-    for (const std::vector<Vec3> &poly : shapes) {
-      const std::vector<FeatureContact> c = patch_contacts(poly, q, origin, overlap, rng);
-      EXPECT_LE(rel(patch_force(c, law, rho), want), 1e-12) << poly.size() << " corners, trial " << trial;
-    }
-  }
-}
-
-TEST(FaceFaceAreaRule, ForceFollowsTheAreaOfAnyConvexPolygon) {
-  const laws::PairLaw law = granite_law();
-  const Real rho = 5e-4, overlap = 2e-5;
-  test::Rng rng(22);
-  int area_bound = 0, radius_bound = 0;
-  for (int trial = 0; trial < 60; ++trial) {
-    // Random convex polygon: 3–20 points on an ellipse (tiny ones: R_c = 2ρ wins).
-    const int n = 3 + trial % 18;
-    const Real a = (trial % 4 == 0 ? 1e-4 : 1e-2) * test::uniform(rng, 0.3, 1.5), b = a * test::uniform(rng, 0.2, 1);
-    std::vector<Real> angles;
-    for (int k = 0; k < n; ++k) angles.push_back(test::uniform(rng, 0, 2 * kPi));
-    std::vector<Vec3> poly;
-    for (const Real t : angles) poly.push_back({a * std::cos(t), b * std::sin(t), 0});
-    const Real area = convex_area(poly);
-    if (area < 1e-3 * a * b) continue; // nearly degenerate draw
-    const Real r_c = std::max(2 * rho, std::sqrt(area / kPi));
-    (r_c == 2 * rho ? radius_bound : area_bound)++;
-    const std::vector<FeatureContact> c =
-        patch_contacts(poly, test::random_rotation(rng), test::random_in_ball(rng, 1), overlap, rng);
-    EXPECT_LE(rel(patch_force(c, law, rho), laws::hertz_force(law.k_hertz, r_c, overlap)), 1e-12)
-        << n << " corners, area " << area;
-    FacePatch p;
-    make_face_patch(c, p);
-    EXPECT_EQ(p.n, n);
-    EXPECT_LE(rel(p.area, area), 1e-9) << n << " corners";
-  }
-  EXPECT_GT(area_bound, 20);
-  EXPECT_GT(radius_bound, 5);
-}
-
-TEST(FaceFaceAreaRule, WeightsArePositiveAndSumToOne) {
-  test::Rng rng(23);
-  for (int trial = 0; trial < 50; ++trial) {
-    std::vector<Vec3> poly;
-    if (trial % 3 == 0) {
-      poly = square_with_extra_corners(0.03, rng);
+/// Central differences of energy(pose) about `pose` (translations, turns about its centre).
+template <class Energy> Gradient gradient_of(const Energy &energy, const contact::Pose &pose) {
+  const auto derivative = [&](int axis, bool turn, Real h) {
+    contact::Pose plus = pose, minus = pose;
+    Vec3 e{0, 0, 0};
+    (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = 1;
+    if (turn) {
+      plus.q = quat_from_axis_angle(e, h) * pose.q;
+      minus.q = quat_from_axis_angle(e, -h) * pose.q;
     } else {
-      const int n = 3 + trial % 30;
-      for (int k = 0; k < n; ++k) {
-        const Real t = test::uniform(rng, 0, 2 * kPi);
-        poly.push_back({0.02 * std::cos(t), 0.01 * std::sin(t), 0});
-      }
+      plus.x = pose.x + h * e;
+      minus.x = pose.x - h * e;
     }
-    const std::vector<FeatureContact> c =
-        patch_contacts(poly, test::random_rotation(rng), test::random_in_ball(rng, 1), 1e-5, rng);
-    FacePatch p;
-    make_face_patch(c, p);
-    ASSERT_EQ(p.n, static_cast<int>(poly.size()));
-    Real sum = 0;
-    for (int k = 0; k < p.n; ++k) {
-      EXPECT_GE(p.weight[k], 0);
-      sum += p.weight[k];
-    }
-    EXPECT_NEAR(sum, 1, 1e-14) << p.n << " corners";
-    EXPECT_LE(norm(p.normal - c[0].normal), 1e-15);
-    // Each corner's share is half the two fan triangles (vertex mean, corner, neighbour) at it.
-    const Vec3 n = c[0].normal, e1 = normalized(cross(n, Vec3{0.3, -0.5, 0.8})), e2 = cross(n, e1);
-    Vec3 mean{0, 0, 0};
-    for (const FeatureContact &x : c) mean += x.point;
-    mean = mean / static_cast<Real>(c.size());
-    std::vector<std::pair<Real, int>> by_angle;
-    for (int k = 0; k < p.n; ++k)
-      by_angle.emplace_back(std::atan2(dot(c[k].point - mean, e2), dot(c[k].point - mean, e1)), k);
-    std::sort(by_angle.begin(), by_angle.end());
-    std::vector<Real> fan(p.n), share(p.n);
-    Real area = 0;
-    for (int k = 0; k < p.n; ++k) {
-      const Vec3 u = c[by_angle[k].second].point - mean, v = c[by_angle[(k + 1) % p.n].second].point - mean;
-      fan[k] = std::abs(dot(cross(u, v), n)) / 2;
-      area += fan[k];
-    }
-    for (int k = 0; k < p.n; ++k) share[by_angle[k].second] = (fan[(k + p.n - 1) % p.n] + fan[k]) / (2 * area);
-    for (int k = 0; k < p.n; ++k) EXPECT_NEAR(p.weight[k], share[p.index[k]], 1e-12) << "corner " << p.index[k];
-    std::vector<int> seen(p.index, p.index + p.n); // every corner exactly once
-    std::sort(seen.begin(), seen.end());
-    for (int k = 0; k < p.n; ++k) EXPECT_EQ(seen[k], k);
+    return (energy(plus) - energy(minus)) / (2 * h);
+  };
+  Gradient g{{0, 0, 0}, {0, 0, 0}, true};
+  Real fine[6], coarse[6];
+  for (int k = 0; k < 6; ++k) {
+    const Real h = k < 3 ? 1e-9 : 1e-8;
+    fine[k] = derivative(k % 3, k >= 3, h);
+    coarse[k] = derivative(k % 3, k >= 3, 4 * h);
   }
-  // A square's four corners share it equally; so do eight corners at its corners and midpoints.
-  test::Rng r2(24);
-  std::vector<Vec3> eight = square(0.02);
-  for (int k = 0; k < 4; ++k) eight.push_back(0.5 * (eight[k] + eight[(k + 1) % 4]));
-  for (const auto &poly : {square(0.02), eight}) {
-    const std::vector<FeatureContact> c = patch_contacts(poly, test::random_rotation(r2), {0.1, 0.2, 0.3}, 1e-5, r2);
-    FacePatch p;
-    make_face_patch(c, p);
-    for (int k = 0; k < p.n; ++k) EXPECT_NEAR(p.weight[k], 1.0 / p.n, 1e-15);
-  }
+  Real scale_f = 0, scale_t = 0;
+  for (int k = 0; k < 3; ++k)
+    scale_f = std::max(scale_f, std::abs(fine[k])), scale_t = std::max(scale_t, std::abs(fine[k + 3]));
+  for (int k = 0; k < 6; ++k)
+    g.smooth = g.smooth && std::abs(fine[k] - coarse[k]) <= 1e-4 * (k < 3 ? scale_f : scale_t) + 1e-12;
+  g.force = -Vec3{fine[0], fine[1], fine[2]};
+  g.torque = -Vec3{fine[3], fine[4], fine[5]};
+  return g;
 }
 
-TEST(FaceFaceAreaRule, OnePatchPlusSingleContactsInOnePair) {
-  const laws::PairLaw law = granite_law();
-  const Real rho = 1e-4, overlap = 1e-5;
-  test::Rng rng(25);
-  std::vector<FeatureContact> c = patch_contacts(square(0.02), Quat::identity(), {0, 0, 0}, overlap, rng);
-  FeatureContact single; // a vertex–vertex contact elsewhere on the pair
-  single.type = ContactType::VertexVertex;
-  single.normal = {0, 0, 1};
-  single.overlap = 4e-6;
-  single.point = {0.05, 0, 0};
-  single.lever_a = single.point - Vec3{0, 0, -0.011};
-  single.lever_b = single.point - Vec3{0, 0, 0.013};
-  c.insert(c.begin() + 2, single);
-  ContactHistory h;
-  const PairResult r = evaluate(c, make_setup(law, rho, rho), h);
-  EXPECT_EQ(r.contacts, 2);
-  const Real want = laws::hertz_force(law.k_hertz, std::sqrt(0.02 * 0.02 / kPi), overlap) +
-                    laws::hertz_force(law.k_hertz, rho, single.overlap); // VV of equal spheres: R_c = ρ
-  EXPECT_LE(rel(-r.force_a.z, want), 1e-12);
+/// A stone's face f (at pose pa) facing a plane: the plane's normal towards the stone is
+/// −`tilted` (the face's outward normal turned by θ about a random axis in it), and the plane
+/// passes at `gap` from the face's centroid along `tilted`.
+struct FacingPlane {
+  Vec3 tilted, centroid;
+};
+
+FacingPlane facing_plane(const geometry::ConvexCore &core, const contact::Pose &pa, int f, Real theta, test::Rng &rng) {
+  const Vec3 n = rotate(pa.q, core.face_normals[f]);
+  Vec3 centroid{0, 0, 0};
+  for (int k = core.face_offsets[f]; k < core.face_offsets[f + 1]; ++k)
+    centroid += core.vertices[core.face_vertices[k]];
+  centroid = pa.x + rotate(pa.q, centroid / static_cast<Real>(core.face_size(f)));
+  return {rotate(quat_from_axis_angle(perpendicular(n, rng), theta), n), centroid};
+}
+
+struct Tally {
+  int used = 0, partial = 0, blended = 0;
+  void count(const std::vector<FeatureContact> &c) {
+    const auto ff = std::find_if(c.begin(), c.end(), [](const FeatureContact &x) { return x.face_face; });
+    ++used;
+    partial += ff->patch_positive_area < 0.99 * ff->patch_area;
+    blended += ff->blend > 0 && ff->blend < 1;
+  }
+};
+
+bool has_face_face(const std::vector<FeatureContact> &c) {
+  return std::any_of(c.begin(), c.end(), [](const FeatureContact &x) { return x.face_face; });
+}
+
+TEST(FaceFacePatch, ElasticForcesAndTorquesAreTheGradientOfTheEnergy) {
+  const laws::PairLaw law = granite_law(0.0, 1.0);
+  std::vector<Body> stones;
+  for (int k = 0; k < 6; ++k) stones.emplace_back(stone(k, 0.03));
+  const Body slab(geometry::box_core(0.3, 0.3, 0.02), 0.002);
+  const Real alpha = contact::DetectorOptions().parallel_tol();
+  test::Rng rng(41);
+  Tally tally;
+  for (int trial = 0; trial < 400 && tally.used < 120; ++trial) {
+    const Body &a = stones[trial % 6];
+    const contact::Pose pa{{0.01, -0.02, 0.03}, test::random_rotation(rng), 1};
+    const Real theta = test::uniform(rng, 0, 1.5 * alpha);
+    const FacingPlane plane = facing_plane(a.shape.core, pa, trial % a.shape.core.num_faces(), theta, rng);
+    // The slab's bottom face (−z) is the plane: its z axis along `tilted`, yawed at random.
+    const Vec3 z{0, 0, 1}, axis = cross(z, plane.tilted);
+    const Quat up =
+        norm(axis) > 1e-12 ? quat_from_axis_angle(normalized(axis), std::acos(dot(z, plane.tilted))) : Quat::identity();
+    const Quat qb = quat_from_axis_angle(plane.tilted, test::uniform(rng, 0, 6.3)) * up;
+    const Real gap = a.shape.radius + slab.shape.radius - test::uniform(rng, -1e-4, 3e-4);
+    const contact::Pose pb{plane.centroid + (gap + 0.01) * plane.tilted + 0.003 * perpendicular(plane.tilted, rng), qb,
+                           1};
+    const std::vector<FeatureContact> c = detect(a, pa, slab, pb);
+    if (!has_face_face(c)) continue;
+    const PairSetup s = make_setup(law, a.shape.radius, slab.shape.radius);
+    const Gradient g =
+        gradient_of([&](const contact::Pose &p) { return pair_elastic_energy(detect(a, pa, slab, p), s); }, pb);
+    if (!g.smooth) continue;
+    ContactHistory h;
+    const PairResult r = evaluate(c, s, h);
+    const Real scale = norm(r.force_a);
+    ASSERT_GT(scale, 0) << "trial " << trial;
+    EXPECT_LE(norm(-r.force_a - g.force), 1e-5 * scale) << "trial " << trial << " theta " << theta;
+    EXPECT_LE(norm(r.torque_b - g.torque), 1e-5 * scale * 0.03) << "trial " << trial << " theta " << theta;
+    tally.count(c);
+  }
+  EXPECT_GE(tally.used, 100);
+  EXPECT_GE(tally.partial, 20);
+  EXPECT_GE(tally.blended, 20);
+}
+
+TEST(FaceFacePatch, OnAWallTheElasticForcesAndTorquesAreTheGradientOfTheEnergy) {
+  const laws::PairLaw law = granite_law(0.0, 1.0);
+  std::vector<Body> stones;
+  for (int k = 0; k < 6; ++k) stones.emplace_back(stone(k, 0.03));
+  const Real alpha = contact::DetectorOptions().parallel_tol();
+  test::Rng rng(43);
+  Tally tally;
+  for (int trial = 0; trial < 400 && tally.used < 120; ++trial) {
+    const Body &a = stones[trial % 6];
+    const contact::Pose pa{{0.01, -0.02, 0.03}, test::random_rotation(rng), 1};
+    const Real theta = test::uniform(rng, 0, 1.5 * alpha);
+    const FacingPlane plane = facing_plane(a.shape.core, pa, trial % a.shape.core.num_faces(), theta, rng);
+    const Real gap = a.shape.radius - test::uniform(rng, -1e-4, 3e-4);
+    const contact::Wall wall{plane.centroid + gap * plane.tilted, -plane.tilted, 0};
+    const auto contacts = [&](const contact::Pose &p) {
+      std::vector<FeatureContact> buf(contact::kMaxPairContacts);
+      contact::ContactBuffer out{buf.data(), contact::kMaxPairContacts, 0, contact::DetectStatus::Ok};
+      contact::detect_wall(a.view(), p, wall, contact::DetectorOptions(), out);
+      buf.resize(out.count);
+      return buf;
+    };
+    const std::vector<FeatureContact> c = contacts(pa);
+    if (!has_face_face(c)) continue;
+    const PairSetup s = make_setup(law, a.shape.radius, 0);
+    const Gradient g = gradient_of([&](const contact::Pose &p) { return pair_elastic_energy(contacts(p), s); }, pa);
+    if (!g.smooth) continue;
+    ContactHistory h;
+    const PairResult r = evaluate(c, s, h);
+    const Real scale = norm(r.force_a);
+    ASSERT_GT(scale, 0) << "trial " << trial;
+    EXPECT_LE(norm(r.force_a - g.force), 1e-5 * scale) << "trial " << trial << " theta " << theta;
+    EXPECT_LE(norm(r.torque_a - g.torque), 1e-5 * scale * 0.03) << "trial " << trial << " theta " << theta;
+    tally.count(c);
+  }
+  EXPECT_GE(tally.used, 100);
+  EXPECT_GE(tally.partial, 20);
+  EXPECT_GE(tally.blended, 20);
 }
 
 } // namespace

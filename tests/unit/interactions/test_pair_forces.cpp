@@ -3,9 +3,8 @@
 // R_c = 2ρ, pointing from B to A on A; the Mindlin tangential force with its history (created at
 // first touch, updated, with its dashpot while sticking, capped at μF_n; keyed by the pair for a
 // pair touching at one point, else handed over to a lasting contact's new keys at the same place);
-// Newton's third law with torques on random
-// stone pairs from the detector; and the face–face area rule: a uniform overlap gives F_n(δ; R_c(A)) whatever the
-// number of corners of the overlap polygon, whose weights sum to 1.
+// Newton's third law with torques on random stone pairs from the detector (face–face pairs among
+// them). The face–face pressure patch: test_face_patch_rule.cpp.
 
 #include <gtest/gtest.h>
 
@@ -14,7 +13,6 @@
 #include <numbers>
 #include <vector>
 
-#include "face_patch.hpp"
 #include "pair_forces_fixture.hpp"
 #include "polydem/bench/pose_pairs.hpp"
 #include "polydem/contact/detector.hpp"

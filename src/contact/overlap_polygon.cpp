@@ -1,0 +1,221 @@
+#include "overlap_polygon.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace polydem::contact::detail {
+
+namespace {
+
+/// ∫₀¹ τ^k δ(τ)^{3/2} dτ (k = 0, 1, 2) and ∫₀¹ τ^k δ(τ)^{5/2} dτ (k = 0, 1) for δ linear from a²
+/// to b² (a, b ≥ 0).
+struct SlabMoments {
+  Real f0 = 0, f1 = 0, f2 = 0, e0 = 0, e1 = 0;
+};
+
+SlabMoments slab_moments(Real a, Real b) {
+  SlabMoments m;
+  const Real s = a + b;
+  if (!(s > 0)) return m;
+  const Real a2 = a * a, b2 = b * b, a3 = a2 * a, b3 = b2 * b, a4 = a2 * a2, b4 = b2 * b2;
+  m.f0 = 2 * (a4 + a3 * b + a2 * b2 + a * b3 + b4) / (5 * s);
+  m.f1 = 2 * (2 * a4 * a + 4 * a4 * b + 6 * a3 * b2 + 8 * a2 * b3 + 10 * a * b4 + 5 * b4 * b) / (35 * s * s);
+  m.f2 =
+      2 *
+      (8 * a3 * a3 + 24 * a4 * a * b + 48 * a4 * b2 + 80 * a3 * b3 + 120 * a2 * b4 + 105 * a * b4 * b + 35 * b3 * b3) /
+      (315 * s * s * s);
+  m.e0 = 2 * (a3 * a3 + a4 * a * b + a4 * b2 + a3 * b3 + a2 * b4 + a * b4 * b + b3 * b3) / (7 * s);
+  m.e1 = 2 *
+         (2 * a4 * a3 + 4 * a3 * a3 * b + 6 * a4 * a * b2 + 8 * a4 * b3 + 10 * a3 * b4 + 12 * a2 * b4 * b +
+          14 * a * b3 * b3 + 7 * b4 * b3) /
+         (63 * s * s);
+  return m;
+}
+
+/// The chord of a convex polygon at s = ê·x: its ends' mean (3D) and its length along ê₂.
+void chord(const OverlapPolygon &poly, const Real *s, const Vec3 &e2, Real at, Vec3 &mid, Real &width) {
+  Real lo = 0, hi = 0;
+  Vec3 x_lo{0, 0, 0}, x_hi{0, 0, 0};
+  bool any = false;
+  const auto take = [&](const Vec3 &x) {
+    const Real t = dot(e2, x);
+    if (!any || t < lo) lo = t, x_lo = x;
+    if (!any || t > hi) hi = t, x_hi = x;
+    any = true;
+  };
+  for (int k = 0; k < poly.n; ++k) {
+    const int l = (k + 1) % poly.n;
+    if ((s[k] - at) * (s[l] - at) > 0) continue;
+    if (s[k] == s[l]) {
+      take(poly.p[k]);
+      take(poly.p[l]);
+    } else {
+      take(poly.p[k] + ((at - s[k]) / (s[l] - s[k])) * (poly.p[l] - poly.p[k]));
+    }
+  }
+  mid = Real(0.5) * (x_lo + x_hi);
+  width = hi - lo;
+}
+
+} // namespace
+
+void clip_polygon(OverlapPolygon &poly, const Vec3 &g, Real c, bool cut) {
+  OverlapPolygon out;
+  for (int k = 0; k < poly.n; ++k) {
+    const int l = (k + 1) % poly.n;
+    const Real sk = dot(g, poly.p[k]) + c, sl = dot(g, poly.p[l]) + c;
+    if (sk >= 0 && out.n < OverlapPolygon::kMax) {
+      out.p[out.n] = poly.p[k];
+      out.cut[out.n++] = poly.cut[k];
+    }
+    if ((sk >= 0) != (sl >= 0) && out.n < OverlapPolygon::kMax) {
+      const Real t = sk / (sk - sl);
+      out.p[out.n] = poly.p[k] + t * (poly.p[l] - poly.p[k]);
+      out.cut[out.n++] = cut;
+    }
+  }
+  poly = out;
+}
+
+Real polygon_area(const OverlapPolygon &poly, const Vec3 &n) {
+  Real area = 0;
+  for (int k = 1; k + 1 < poly.n; ++k) area += dot(cross(poly.p[k] - poly.p[0], poly.p[k + 1] - poly.p[0]), n);
+  return Real(0.5) * std::abs(area);
+}
+
+PatchIntegrals integrate_patch(const OverlapPolygon &poly, const Vec3 &n, const Vec3 &g, Real c) {
+  PatchIntegrals r;
+  if (poly.n < 3) return r;
+  // Slabs across the in-plane gradient of δ (any in-plane direction when δ is uniform).
+  Vec3 e = g - dot(g, n) * n;
+  if (!(dot(e, e) > 1e-24 * dot(g, g))) e = poly.p[1] - poly.p[0] - dot(poly.p[1] - poly.p[0], n) * n;
+  if (!(dot(e, e) > 0)) return r;
+  e = normalized(e);
+  const Vec3 e2 = cross(n, e);
+  Real s[OverlapPolygon::kMax], cuts[OverlapPolygon::kMax];
+  for (int k = 0; k < poly.n; ++k) cuts[k] = s[k] = dot(e, poly.p[k]);
+  std::sort(cuts, cuts + poly.n);
+  const int m = static_cast<int>(std::unique(cuts, cuts + poly.n) - cuts);
+  Vec3 mid0, mid1, moment{0, 0, 0};
+  Real w0 = 0, w1 = 0;
+  chord(poly, s, e2, cuts[0], mid0, w0);
+  Real d0 = std::sqrt(std::max(Real(0), dot(g, mid0) + c));
+  for (int j = 0; j + 1 < m; ++j) {
+    chord(poly, s, e2, cuts[j + 1], mid1, w1);
+    const Real d1 = std::sqrt(std::max(Real(0), dot(g, mid1) + c));
+    const Real h = cuts[j + 1] - cuts[j];
+    const SlabMoments q = slab_moments(d0, d1);
+    const Real dw = w1 - w0;
+    const Vec3 dm = mid1 - mid0;
+    r.area += h * Real(0.5) * (w0 + w1);
+    r.integral += h * (w0 * q.f0 + dw * q.f1);
+    r.energy += h * (w0 * q.e0 + dw * q.e1);
+    moment += h * ((w0 * q.f0) * mid0 + q.f1 * (w0 * dm + dw * mid0) + (dw * q.f2) * dm);
+    mid0 = mid1;
+    w0 = w1;
+    d0 = d1;
+  }
+  if (r.integral > 0) r.centre = moment / r.integral;
+  return r;
+}
+
+Real smooth_step(Real x, Real lo, Real hi, Real &slope) {
+  const Real t = (x - lo) / (hi - lo);
+  if (t <= 0 || t >= 1) {
+    slope = 0;
+    return t >= 1 ? 1 : 0;
+  }
+  slope = 6 * t * (1 - t) / (hi - lo);
+  return t * t * (3 - 2 * t);
+}
+
+bool share_patch(const OverlapPolygon &positive, const Vec3 &n, const Vec3 &g, Real c, Real full_area,
+                 std::span<const Vec3> points, std::span<FeatureContact *const> members, Vec3 &centre, PatchCut &cut) {
+  if (positive.n < 3 || members.empty()) return false;
+  const PatchIntegrals in = integrate_patch(positive, n, g, c);
+  if (!(in.integral > 0 && in.area > 0)) return false;
+  // Fan shares about the area centroid (that of the polygon's corners' fan from corner 0).
+  Vec3 centroid{0, 0, 0};
+  Real area = 0;
+  for (int k = 1; k + 1 < positive.n; ++k) {
+    const Real a = dot(cross(positive.p[k] - positive.p[0], positive.p[k + 1] - positive.p[0]), n);
+    area += a;
+    centroid += a * (positive.p[0] + positive.p[k] + positive.p[k + 1]);
+  }
+  if (!(std::abs(area) > 0)) return false;
+  centroid = centroid / (3 * area);
+  Real tri[OverlapPolygon::kMax], share[kMaxPairContacts] = {};
+  for (int k = 0; k < positive.n; ++k)
+    tri[k] = std::abs(dot(cross(positive.p[k] - centroid, positive.p[(k + 1) % positive.n] - centroid), n));
+  Real total = 0;
+  for (int k = 0; k < positive.n; ++k) {
+    if (positive.cut[k]) continue;
+    const Real d = std::max(Real(0), dot(g, positive.p[k]) + c);
+    const Real w = (tri[(k + positive.n - 1) % positive.n] + tri[k]) * d * std::sqrt(d);
+    if (!(w > 0)) continue;
+    size_t best = 0;
+    Real best_d2 = -1;
+    for (size_t j = 0; j < points.size(); ++j) {
+      Vec3 v = points[j] - positive.p[k];
+      v -= dot(v, n) * n;
+      if (best_d2 < 0 || dot(v, v) < best_d2) best = j, best_d2 = dot(v, v);
+    }
+    share[best] += w;
+    total += w;
+  }
+  if (!(total > 0)) return false;
+  for (size_t j = 0; j < members.size(); ++j) {
+    FeatureContact &f = *members[j];
+    f.weight = share[j] / total;
+    f.patch_area = full_area;
+    f.patch_positive_area = in.area;
+    f.patch_integral = in.integral;
+    f.patch_energy = in.energy;
+  }
+  centre = in.centre;
+  // The cut at δ = 0: the segment between P₊'s two cut corners (a convex polygon, affine δ).
+  cut = PatchCut{};
+  Vec3 ends[2];
+  int found = 0;
+  for (int k = 0; k < positive.n && found < 2; ++k)
+    if (positive.cut[k]) ends[found++] = positive.p[k];
+  if (found == 2) {
+    cut.length = norm(ends[1] - ends[0]);
+    cut.middle = Real(0.5) * (ends[0] + ends[1]);
+    cut.gradient = norm(g - dot(g, n) * n);
+  }
+  return true;
+}
+
+void set_patch_blend(std::span<FeatureContact *const> members, const Vec3 &n, const Vec3 &m, Real sin_tol,
+                     const Vec3 &centre, const PatchCut &cut, const Quat &q, const Vec3 &x_a, const Vec3 &x_b,
+                     bool pair) {
+  const Vec3 axis = cross(m, n);
+  const Real sin_theta = norm(axis), cos_theta = -dot(n, m);
+  Real slope_angle = 0, slope_area = 0;
+  const Real lambda_angle = smooth_step(sin_theta, sin_tol, std::sin(Real(0.5) * std::asin(sin_tol)), slope_angle);
+  const FeatureContact &f0 = *members[0];
+  const Real lambda_area =
+      smooth_step(f0.patch_positive_area / f0.patch_area, kPatchFractionLow, kPatchFractionHigh, slope_area);
+  // ∂θ/∂φ_B = (m × n)/sin θ; ∂A₊/∂δ(cut's middle) = length / |∇δ|.
+  const Vec3 gradient =
+      sin_theta > 0 ? rotate(q, (lambda_area * slope_angle * cos_theta / sin_theta) * axis) : Vec3{0, 0, 0};
+  const Real line = cut.gradient > 0 ? lambda_angle * slope_area / f0.patch_area * cut.length / cut.gradient : 0;
+  const Vec3 lever_centre = rotate(q, centre), lever_cut = rotate(q, cut.middle), normal = rotate(q, -m);
+  const Real nm = dot(n, m);
+  const Vec3 twist = pair ? rotate(q, (-1 / nm) * axis) : Vec3{0, 0, 0};
+  for (FeatureContact *f : members) {
+    f->blend = lambda_angle * lambda_area;
+    f->blend_gradient = gradient;
+    f->blend_line = line;
+    f->patch_normal = normal;
+    f->patch_secant = pair ? 1 / std::abs(nm) : Real(1);
+    f->patch_twist = twist;
+    f->patch_lever_a = lever_centre;
+    f->patch_lever_b = x_a + lever_centre - x_b;
+    f->line_lever_a = lever_cut;
+    f->line_lever_b = x_a + lever_cut - x_b;
+  }
+}
+
+} // namespace polydem::contact::detail
