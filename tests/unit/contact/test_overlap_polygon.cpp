@@ -115,7 +115,9 @@ TEST(OverlapPolygon, CutIntegralsMatchABruteForceQuadrature) {
     Real sum = 0;
     for (int k = 0; k < p.n; ++k) {
       EXPECT_GE(members[k].weight, 0);
-      if (p.cut[k]) EXPECT_EQ(members[k].weight, 0) << "no pressure where δ = 0";
+      if (p.cut[k]) {
+        EXPECT_EQ(members[k].weight, 0) << "no pressure where δ = 0";
+      }
       sum += members[k].weight;
       EXPECT_EQ(members[k].patch_positive_area, fast.area);
       EXPECT_EQ(members[k].patch_area, 2 * fast.area);
