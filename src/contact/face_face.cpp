@@ -5,6 +5,7 @@
 // convex bodies have at most one such contact; the face pair gathering the most contacts wins
 // (ties: lowest face ids).
 
+#include <algorithm>
 #include <cmath>
 
 #include "overlap_polygon.hpp"
@@ -90,23 +91,36 @@ bool share_faces(const PairContext &ctx, int fa, int fb, std::span<FeatureContac
 
 } // namespace
 
+/// The distinct faces holding a feature (at most `cap`); returns their count.
+int distinct_faces(const CoreView &c, FeatureKind kind, int id, int *faces, int cap) {
+  int n = 0;
+  faces_of_feature(c, kind, id, [&](int f) {
+    if (n < cap && std::find(faces, faces + n, f) == faces + n) faces[n++] = f;
+  });
+  return n;
+}
+
 void group_face_face(const PairContext &ctx, ContactBuffer &out) {
   if (out.count < 1) return;
+  constexpr int kCap = 64;
   int best = 0, best_fa = -1, best_fb = -1;
+  int faces_a[kCap], faces_b[kCap];
+  Vec3 normals_b[kCap];
   for (int seed = 0; seed < out.count; ++seed) {
     const FeatureContact &c0 = out.contacts[seed];
-    faces_of_feature(ctx.a, c0.kind_a, c0.id_a, [&](int fa) {
-      faces_of_feature(ctx.b, c0.kind_b, c0.id_b, [&](int fb) {
-        const Real c = dot(ctx.a.face_normals[fa], ctx.frame.dir_b_to_a(ctx.b.face_normals[fb]));
-        if (!(c <= -ctx.cos_tol)) return;
-        const int n = count_on(out, ctx, fa, fb);
+    const int nb = distinct_faces(ctx.b, c0.kind_b, c0.id_b, faces_b, kCap);
+    for (int j = 0; j < nb; ++j) normals_b[j] = ctx.frame.dir_b_to_a(ctx.b.face_normals[faces_b[j]]);
+    const int na = distinct_faces(ctx.a, c0.kind_a, c0.id_a, faces_a, kCap);
+    for (int i = 0; i < na; ++i)
+      for (int j = 0; j < nb; ++j) {
+        if (!(dot(ctx.a.face_normals[faces_a[i]], normals_b[j]) <= -ctx.cos_tol)) continue;
+        const int fa = faces_a[i], fb = faces_b[j], n = count_on(out, ctx, fa, fb);
         if (n > best || (n == best && (fa < best_fa || (fa == best_fa && fb < best_fb)))) {
           best = n;
           best_fa = fa;
           best_fb = fb;
         }
-      });
-    });
+      }
   }
   if (best < 1) return;
   FeatureContact *members[kMaxPairContacts];

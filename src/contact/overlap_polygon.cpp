@@ -60,21 +60,24 @@ void chord(const OverlapPolygon &poly, const Real *s, const Vec3 &e2, Real at, V
 } // namespace
 
 void clip_polygon(OverlapPolygon &poly, const Vec3 &g, Real c, bool cut) {
-  OverlapPolygon out;
+  Vec3 p[OverlapPolygon::kMax];
+  bool flag[OverlapPolygon::kMax];
+  int n = 0;
   for (int k = 0; k < poly.n; ++k) {
-    const int l = (k + 1) % poly.n;
+    const int l = k + 1 < poly.n ? k + 1 : 0;
     const Real sk = dot(g, poly.p[k]) + c, sl = dot(g, poly.p[l]) + c;
-    if (sk >= 0 && out.n < OverlapPolygon::kMax) {
-      out.p[out.n] = poly.p[k];
-      out.cut[out.n++] = poly.cut[k];
+    if (sk >= 0 && n < OverlapPolygon::kMax) {
+      p[n] = poly.p[k];
+      flag[n++] = poly.cut[k];
     }
-    if ((sk >= 0) != (sl >= 0) && out.n < OverlapPolygon::kMax) {
-      const Real t = sk / (sk - sl);
-      out.p[out.n] = poly.p[k] + t * (poly.p[l] - poly.p[k]);
-      out.cut[out.n++] = cut;
+    if ((sk >= 0) != (sl >= 0) && n < OverlapPolygon::kMax) {
+      p[n] = poly.p[k] + (sk / (sk - sl)) * (poly.p[l] - poly.p[k]);
+      flag[n++] = cut;
     }
   }
-  poly = out;
+  std::copy(p, p + n, poly.p);
+  std::copy(flag, flag + n, poly.cut);
+  poly.n = n;
 }
 
 Real polygon_area(const OverlapPolygon &poly, const Vec3 &n) {
