@@ -1,6 +1,7 @@
 // Fast detector == reference detector on ≥ 100 000 random pose pairs of Voronoi shapes, boxes,
 // tetrahedra, spheres, capsules and plates — generic, near-touching, face-parallel, edge-parallel
-// and apart — each pair also revisited after a small and a larger motion with the warm cache.
+// and apart — each pair also revisited after a small and a larger motion with the warm cache;
+// the face–face contacts' pressure patches agree too.
 
 #include <gtest/gtest.h>
 
@@ -32,6 +33,12 @@ std::string compare(const Detected &ref, const Detected &fast) {
     const Real scale = std::max(std::abs(r.overlap), r.overlap + r.distance);
     if (!(std::abs(r.overlap - f.overlap) <= 1e-12 * scale)) return "overlap of contact " + std::to_string(k);
     if (!(norm(r.normal - f.normal) <= 1e-12)) return "normal of contact " + std::to_string(k);
+    // The pressure patch (the same faces, so the same geometry up to the pose's round-off).
+    const auto near = [](Real x, Real y) { return std::abs(x - y) <= 1e-9 * std::max(std::abs(x), std::abs(y)); };
+    if (r.face_face && !(near(r.weight, f.weight) && near(r.blend, f.blend) && near(r.patch_area, f.patch_area) &&
+                         near(r.patch_integral, f.patch_integral) && near(r.patch_energy, f.patch_energy) &&
+                         norm(r.patch_lever_a - f.patch_lever_a) <= 1e-12))
+      return "pressure patch of contact " + std::to_string(k);
   }
   return {};
 }
