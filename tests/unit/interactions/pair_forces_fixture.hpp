@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "polydem/contact/detector.hpp"
+#include "polydem/geometry/voronoi.hpp"
 #include "polydem/interactions/pair_forces.hpp"
 #include "test_body.hpp"
 
@@ -44,6 +45,17 @@ inline PairSetup make_setup(const laws::PairLaw &law, Real rho_a, Real rho_b, Re
   s.gid_b = 8;
   s.overlap_scale = std::min(rho_a, rho_b);
   return s;
+}
+
+/// Voronoi stone k of `count` cells drawn with `seed`, scaled to `diameter` (m).
+inline geometry::ShapeTemplate voronoi_stone(std::uint64_t seed, int count, int k, Real diameter) {
+  geometry::VoronoiOptions opt;
+  opt.seed = seed;
+  opt.count = count;
+  const geometry::ShapeTemplate unit = geometry::voronoi_shapes(opt)[k];
+  geometry::ConvexCore core = unit.core;
+  for (Vec3 &v : core.vertices) v = diameter * v;
+  return geometry::make_template("stone", core, diameter * unit.radius);
 }
 
 /// One step of a pair's forces as the World does it.

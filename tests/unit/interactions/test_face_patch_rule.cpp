@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "pair_forces_fixture.hpp"
@@ -35,16 +36,6 @@ using test::granite_law;
 using test::make_setup;
 
 namespace {
-
-geometry::ShapeTemplate stone(int k, Real diameter) {
-  geometry::VoronoiOptions opt;
-  opt.seed = 7;
-  opt.count = 6;
-  const geometry::ShapeTemplate unit = geometry::voronoi_shapes(opt)[k];
-  geometry::ConvexCore core = unit.core;
-  for (Vec3 &v : core.vertices) v = diameter * v;
-  return geometry::make_template("stone", core, diameter * unit.radius);
-}
 
 /// Unit vector ⊥ n.
 Vec3 perpendicular(const Vec3 &n, test::Rng &rng) {
@@ -119,39 +110,43 @@ bool has_face_face(const std::vector<FeatureContact> &c) {
   return std::any_of(c.begin(), c.end(), [](const FeatureContact &x) { return x.face_face; });
 }
 
-TEST(FaceFacePatch, ElasticForcesAndTorquesAreTheGradientOfTheEnergy) {
+/// One drawn pose: the contacts as a function of the differentiated body's pose, that pose, and
+/// whether it is B (forces on B: −F_a, torque_b) or A (F_a, torque_a).
+struct Case {
+  std::function<std::vector<FeatureContact>(const contact::Pose &)> contacts;
+  contact::Pose pose;
+  bool b_side;
+  Real rho_b;
+};
+
+/// Draws stone faces facing a plane (tilt 0–1.5 α); `make` builds the case from the stone, its
+/// pose, the plane and the dilation overlap drawn; checks forces and torques against −∇E.
+template <class Make> void check_gradients(std::uint64_t seed, const Make &make) {
   const laws::PairLaw law = granite_law(0.0, 1.0);
   std::vector<Body> stones;
-  for (int k = 0; k < 6; ++k) stones.emplace_back(stone(k, 0.03));
-  const Body slab(geometry::box_core(0.3, 0.3, 0.02), 0.002);
+  for (int k = 0; k < 6; ++k) stones.emplace_back(test::voronoi_stone(7, 6, k, 0.03));
   const Real alpha = contact::DetectorOptions().parallel_tol();
-  test::Rng rng(41);
+  test::Rng rng(seed);
   Tally tally;
   for (int trial = 0; trial < 400 && tally.used < 120; ++trial) {
     const Body &a = stones[trial % 6];
     const contact::Pose pa{{0.01, -0.02, 0.03}, test::random_rotation(rng), 1};
     const Real theta = test::uniform(rng, 0, 1.5 * alpha);
     const FacingPlane plane = facing_plane(a.shape.core, pa, trial % a.shape.core.num_faces(), theta, rng);
-    // The slab's bottom face (−z) is the plane: its z axis along `tilted`, yawed at random.
-    const Vec3 z{0, 0, 1}, axis = cross(z, plane.tilted);
-    const Quat up =
-        norm(axis) > 1e-12 ? quat_from_axis_angle(normalized(axis), std::acos(dot(z, plane.tilted))) : Quat::identity();
-    const Quat qb = quat_from_axis_angle(plane.tilted, test::uniform(rng, 0, 6.3)) * up;
-    const Real gap = a.shape.radius + slab.shape.radius - test::uniform(rng, -1e-4, 3e-4);
-    const contact::Pose pb{plane.centroid + (gap + 0.01) * plane.tilted + 0.003 * perpendicular(plane.tilted, rng), qb,
-                           1};
-    const std::vector<FeatureContact> c = detect(a, pa, slab, pb);
+    const Case k = make(a, pa, plane, test::uniform(rng, -1e-4, 3e-4), rng);
+    const std::vector<FeatureContact> c = k.contacts(k.pose);
     if (!has_face_face(c)) continue;
-    const PairSetup s = make_setup(law, a.shape.radius, slab.shape.radius);
+    const PairSetup s = make_setup(law, a.shape.radius, k.rho_b);
     const Gradient g =
-        gradient_of([&](const contact::Pose &p) { return pair_elastic_energy(detect(a, pa, slab, p), s); }, pb);
+        gradient_of([&](const contact::Pose &p) { return pair_elastic_energy(k.contacts(p), s); }, k.pose);
     if (!g.smooth) continue;
     ContactHistory h;
     const PairResult r = evaluate(c, s, h);
     const Real scale = norm(r.force_a);
     ASSERT_GT(scale, 0) << "trial " << trial;
-    EXPECT_LE(norm(-r.force_a - g.force), 1e-5 * scale) << "trial " << trial << " theta " << theta;
-    EXPECT_LE(norm(r.torque_b - g.torque), 1e-5 * scale * 0.03) << "trial " << trial << " theta " << theta;
+    const Vec3 force = k.b_side ? -r.force_a : r.force_a, torque = k.b_side ? r.torque_b : r.torque_a;
+    EXPECT_LE(norm(force - g.force), 1e-5 * scale) << "trial " << trial << " theta " << theta;
+    EXPECT_LE(norm(torque - g.torque), 1e-5 * scale * 0.03) << "trial " << trial << " theta " << theta;
     tally.count(c);
   }
   EXPECT_GE(tally.used, 100);
@@ -159,43 +154,35 @@ TEST(FaceFacePatch, ElasticForcesAndTorquesAreTheGradientOfTheEnergy) {
   EXPECT_GE(tally.blended, 20);
 }
 
+TEST(FaceFacePatch, ElasticForcesAndTorquesAreTheGradientOfTheEnergy) {
+  const Body slab(geometry::box_core(0.3, 0.3, 0.02), 0.002);
+  check_gradients(
+      41, [&](const Body &a, const contact::Pose &pa, const FacingPlane &plane, Real overlap, test::Rng &rng) {
+        // The slab's bottom face (−z) is the plane: its z axis along `tilted`, yawed at random.
+        const Vec3 z{0, 0, 1}, axis = cross(z, plane.tilted);
+        const Quat up = norm(axis) > 1e-12 ? quat_from_axis_angle(normalized(axis), std::acos(dot(z, plane.tilted)))
+                                           : Quat::identity();
+        const Quat qb = quat_from_axis_angle(plane.tilted, test::uniform(rng, 0, 6.3)) * up;
+        const Real gap = a.shape.radius + slab.shape.radius - overlap;
+        const contact::Pose pb{plane.centroid + (gap + 0.01) * plane.tilted + 0.003 * perpendicular(plane.tilted, rng),
+                               qb, 1};
+        return Case{[&a, pa, &slab](const contact::Pose &p) { return detect(a, pa, slab, p); }, pb, true,
+                    slab.shape.radius};
+      });
+}
+
 TEST(FaceFacePatch, OnAWallTheElasticForcesAndTorquesAreTheGradientOfTheEnergy) {
-  const laws::PairLaw law = granite_law(0.0, 1.0);
-  std::vector<Body> stones;
-  for (int k = 0; k < 6; ++k) stones.emplace_back(stone(k, 0.03));
-  const Real alpha = contact::DetectorOptions().parallel_tol();
-  test::Rng rng(43);
-  Tally tally;
-  for (int trial = 0; trial < 400 && tally.used < 120; ++trial) {
-    const Body &a = stones[trial % 6];
-    const contact::Pose pa{{0.01, -0.02, 0.03}, test::random_rotation(rng), 1};
-    const Real theta = test::uniform(rng, 0, 1.5 * alpha);
-    const FacingPlane plane = facing_plane(a.shape.core, pa, trial % a.shape.core.num_faces(), theta, rng);
-    const Real gap = a.shape.radius - test::uniform(rng, -1e-4, 3e-4);
-    const contact::Wall wall{plane.centroid + gap * plane.tilted, -plane.tilted, 0};
-    const auto contacts = [&](const contact::Pose &p) {
+  check_gradients(43, [](const Body &a, const contact::Pose &pa, const FacingPlane &plane, Real overlap, test::Rng &) {
+    const contact::Wall wall{plane.centroid + (a.shape.radius - overlap) * plane.tilted, -plane.tilted, 0};
+    const auto contacts = [&a, wall](const contact::Pose &p) {
       std::vector<FeatureContact> buf(contact::kMaxPairContacts);
       contact::ContactBuffer out{buf.data(), contact::kMaxPairContacts, 0, contact::DetectStatus::Ok};
       contact::detect_wall(a.view(), p, wall, contact::DetectorOptions(), out);
       buf.resize(out.count);
       return buf;
     };
-    const std::vector<FeatureContact> c = contacts(pa);
-    if (!has_face_face(c)) continue;
-    const PairSetup s = make_setup(law, a.shape.radius, 0);
-    const Gradient g = gradient_of([&](const contact::Pose &p) { return pair_elastic_energy(contacts(p), s); }, pa);
-    if (!g.smooth) continue;
-    ContactHistory h;
-    const PairResult r = evaluate(c, s, h);
-    const Real scale = norm(r.force_a);
-    ASSERT_GT(scale, 0) << "trial " << trial;
-    EXPECT_LE(norm(r.force_a - g.force), 1e-5 * scale) << "trial " << trial << " theta " << theta;
-    EXPECT_LE(norm(r.torque_a - g.torque), 1e-5 * scale * 0.03) << "trial " << trial << " theta " << theta;
-    tally.count(c);
-  }
-  EXPECT_GE(tally.used, 100);
-  EXPECT_GE(tally.partial, 20);
-  EXPECT_GE(tally.blended, 20);
+    return Case{contacts, pa, false, 0};
+  });
 }
 
 } // namespace

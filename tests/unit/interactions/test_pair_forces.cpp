@@ -411,20 +411,10 @@ TEST(PairForces, AVanishedFeatureSpringGoesToTheNewContactAtItsPlaceNoneFartherT
 // ---------------------------------------------------------------------------------------------------
 // Newton's third law on random pairs from the detector
 
-geometry::ShapeTemplate stone(int k, Real diameter) {
-  geometry::VoronoiOptions opt;
-  opt.seed = 5;
-  opt.count = 4;
-  const geometry::ShapeTemplate unit = geometry::voronoi_shapes(opt)[k];
-  geometry::ConvexCore core = unit.core;
-  for (Vec3 &v : core.vertices) v = diameter * v;
-  return geometry::make_template("stone", core, diameter * unit.radius);
-}
-
 TEST(PairForces, ForcesAndTorquesBalanceAboutACommonPoint) {
   const laws::PairLaw law = granite_law(0.4, 0.6);
   std::vector<Body> bodies;
-  for (int k = 0; k < 4; ++k) bodies.emplace_back(stone(k, 0.02 + 0.005 * k));
+  for (int k = 0; k < 4; ++k) bodies.emplace_back(test::voronoi_stone(5, 4, k, 0.02 + 0.005 * k));
   const Body box(geometry::box_core(0.024, 0.02, 0.016), 0.001); // unequal edges: axes stay x, y, z
   Vec3 half{0, 0, 0};
   for (const Vec3 &v : box.shape.core.vertices)
