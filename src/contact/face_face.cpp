@@ -1,7 +1,7 @@
 // Face–face grouping: the contacts of a pair whose features all lie on one face f_A of A and one
 // face f_B of B, with n_A(f_A) · n_B(f_B) ≤ −cos α, are the corners of the two faces' overlap
-// polygon and form one face–face contact, however many they are, when that polygon has a part
-// where the overlap is positive (overlap_polygon.hpp gives each its share of that part). Two
+// polygon and form one face–face contact, however many they are, when the part of that polygon
+// where the overlap is positive is more than a tenth of it (overlap_polygon.hpp). Two
 // convex bodies have at most one such contact; the face pair gathering the most contacts wins
 // (ties: lowest face ids).
 
@@ -80,12 +80,13 @@ bool share_faces(const PairContext &ctx, int fa, int fb, std::span<FeatureContac
   const Vec3 g = m / nm;
   const Real c = ctx.reach - dot(q0, m) / nm;
   clip_polygon(poly, g, c, true);
+  if (!patch_bears(poly, n, area)) return false;
   Vec3 points[kMaxPairContacts], centre;
   for (size_t k = 0; k < members.size(); ++k) points[k] = rotate_inv(ctx.pa.q, members[k]->lever_a);
   PatchCut cut;
   if (!share_patch(poly, n, g, c, area, std::span<const Vec3>(points, members.size()), members, centre, cut))
     return false;
-  set_patch_blend(members, n, m, ctx.sin_tol, centre, cut, ctx.pa.q, ctx.pa.x, ctx.pb.x, true);
+  set_patch_blend(members, n, m, ctx.sin_tol, ctx.sin_half_tol, centre, cut, ctx.pa.q, ctx.pa.x, ctx.pb.x, true);
   return true;
 }
 

@@ -34,7 +34,7 @@ const char *to_string(DetectStatus status) {
 
 DetectorOptions::DetectorOptions(Real parallel_tol, Real candidate_skin)
     : parallel_tol_(parallel_tol), candidate_skin_(candidate_skin), sin_tol_(std::sin(parallel_tol)),
-      cos_tol_(std::cos(parallel_tol)) {
+      cos_tol_(std::cos(parallel_tol)), sin_half_tol_(std::sin(parallel_tol / 2)) {
   POLYDEM_VERIFY(parallel_tol >= 0 && parallel_tol <= 0.7853981633974483,
                  "detector: parallel_tol must be an angle in [0, pi/4] rad");
   POLYDEM_VERIFY(candidate_skin >= 0 && std::isfinite(candidate_skin), "detector: candidate_skin must be >= 0");

@@ -190,13 +190,17 @@ bool share_patch(const OverlapPolygon &positive, const Vec3 &n, const Vec3 &g, R
   return true;
 }
 
+bool patch_bears(const OverlapPolygon &positive, const Vec3 &n, Real full_area) {
+  return positive.n >= 3 && polygon_area(positive, n) > kPatchFractionLow * full_area;
+}
+
 void set_patch_blend(std::span<FeatureContact *const> members, const Vec3 &n, const Vec3 &m, Real sin_tol,
-                     const Vec3 &centre, const PatchCut &cut, const Quat &q, const Vec3 &x_a, const Vec3 &x_b,
-                     bool pair) {
+                     Real sin_half_tol, const Vec3 &centre, const PatchCut &cut, const Quat &q, const Vec3 &x_a,
+                     const Vec3 &x_b, bool pair) {
   const Vec3 axis = cross(m, n);
   const Real sin_theta = norm(axis), cos_theta = -dot(n, m);
   Real slope_angle = 0, slope_area = 0;
-  const Real lambda_angle = smooth_step(sin_theta, sin_tol, std::sin(Real(0.5) * std::asin(sin_tol)), slope_angle);
+  const Real lambda_angle = smooth_step(sin_theta, sin_tol, sin_half_tol, slope_angle);
   const FeatureContact &f0 = *members[0];
   const Real lambda_area =
       smooth_step(f0.patch_positive_area / f0.patch_area, kPatchFractionLow, kPatchFractionHigh, slope_area);

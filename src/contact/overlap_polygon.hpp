@@ -61,6 +61,10 @@ bool share_patch(const OverlapPolygon &positive, const Vec3 &n, const Vec3 &g, R
 /// pressure (the blend λ_A between).
 inline constexpr Real kPatchFractionLow = 0.1, kPatchFractionHigh = 0.5;
 
+/// Whether P₊ (area over the whole polygon's `full_area`) takes part at all: λ_A > 0. Where it does
+/// not, the corners' own laws are the whole of the rule and the patch is not formed.
+bool patch_bears(const OverlapPolygon &positive, const Vec3 &n, Real full_area);
+
 /// The blend λ = λ_θ λ_A of a patch whose faces' normals are n (A's) and m (B's, both in A's
 /// frame): λ_θ = 1 up to θ = α/2, 0 at α (smoothstep in sin θ); λ_A a smoothstep in A₊/A between
 /// the fractions above. Writes λ and its derivatives (blend_gradient through θ, blend_line through
@@ -68,7 +72,7 @@ inline constexpr Real kPatchFractionLow = 0.1, kPatchFractionHigh = 0.5;
 /// A's frame mapped to the world by (q, x_a); x_b = B's centre (a wall: its point). `pair`: the
 /// overlap is measured along A's normal n (secant and twist set); a wall's along its own normal m.
 void set_patch_blend(std::span<FeatureContact *const> members, const Vec3 &n, const Vec3 &m, Real sin_tol,
-                     const Vec3 &centre, const PatchCut &cut, const Quat &q, const Vec3 &x_a, const Vec3 &x_b,
-                     bool pair);
+                     Real sin_half_tol, const Vec3 &centre, const PatchCut &cut, const Quat &q, const Vec3 &x_a,
+                     const Vec3 &x_b, bool pair);
 
 } // namespace polydem::contact::detail

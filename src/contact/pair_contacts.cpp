@@ -71,7 +71,7 @@ void accept_vertex_b(const PairContext &ctx, int j, const Vec3 &p_a, FeatureKind
 PairContext make_context(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb,
                          const DetectorOptions &opt) {
   const Real ra = a.radius * pa.scale, rb = b.radius * pb.scale;
-  return {a, b, pa, pb, make_pair_frame(pa, pb), ra, rb, ra + rb, opt.sin_tol(), opt.cos_tol()};
+  return {a, b, pa, pb, make_pair_frame(pa, pb), ra, rb, ra + rb, opt.sin_tol(), opt.cos_tol(), opt.sin_half_tol()};
 }
 
 void vertex_a_feature(const PairContext &ctx, int i, const Vec3 &p_a, const Vec3 &p_b, FeatureKind kind, int id,

@@ -25,7 +25,7 @@ struct PairContext {
   const Pose &pa;
   const Pose &pb;
   PairFrame frame;
-  Real ra, rb, reach, sin_tol, cos_tol;
+  Real ra, rb, reach, sin_tol, cos_tol, sin_half_tol;
 };
 
 PairContext make_context(const CoreView &a, const Pose &pa, const CoreView &b, const Pose &pb,
@@ -56,7 +56,8 @@ void finish_contacts(const PairContext &ctx, ContactBuffer &out);
 /// contact (detector.hpp), keeping the order.
 void drop_tolerant_singles(ContactBuffer &out);
 /// Marks the contacts that lie on one antiparallel face pair as a face–face contact (with the
-/// pressure patch of overlap_polygon.hpp) when the faces' overlap has a part where δ > 0.
+/// pressure patch of overlap_polygon.hpp) when the part of the faces' overlap where δ > 0 is more
+/// than a tenth of it (patch_bears).
 void group_face_face(const PairContext &ctx, ContactBuffer &out);
 
 /// Ids 0..kMaxCoreFeatures-1 (the reference's "every feature").

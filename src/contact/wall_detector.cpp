@@ -35,7 +35,7 @@ void append_wall_contact(const CoreView &a, const Pose &pa, const Wall &wall, in
 /// Marks the contacts on one face of A antiparallel to the wall (within α) as one face–face
 /// contact, with their shares of the face's part where δ > 0 (overlap_polygon.hpp); the face
 /// with the most contacts wins (ties: the lowest id).
-void group_wall_face(const CoreView &a, const Pose &pa, const Wall &wall, Real reach, Real sin_tol, Real cos_tol,
+void group_wall_face(const CoreView &a, const Pose &pa, const Wall &wall, Real reach, const DetectorOptions &opt,
                      ContactBuffer &out) {
   const Vec3 n_body = rotate_inv(pa.q, wall.normal);
   const auto on_face = [&](const FeatureContact &c, int f) {
@@ -45,7 +45,7 @@ void group_wall_face(const CoreView &a, const Pose &pa, const Wall &wall, Real r
   };
   int best = 0, best_f = -1;
   for (int f = 0; f < a.num_faces; ++f) {
-    if (!(dot(a.face_normals[f], n_body) <= -cos_tol)) continue;
+    if (!(dot(a.face_normals[f], n_body) <= -opt.cos_tol())) continue;
     int on = 0;
     for (int k = 0; k < out.count; ++k) on += on_face(out.contacts[k], f);
     if (on > best) best = on, best_f = f;
@@ -61,6 +61,7 @@ void group_wall_face(const CoreView &a, const Pose &pa, const Wall &wall, Real r
   // Height above the plane h(x) = base + n_body·x (body frame); δ = reach − h.
   const Real base = dot(wall.normal, pa.x - wall.point);
   detail::clip_polygon(poly, -n_body, reach - base, true);
+  if (!(area > 0) || !detail::patch_bears(poly, nf, area)) return;
   FeatureContact *members[kMaxPairContacts];
   Vec3 points[kMaxPairContacts], centre;
   int n = 0;
@@ -72,10 +73,11 @@ void group_wall_face(const CoreView &a, const Pose &pa, const Wall &wall, Real r
   const auto count = static_cast<size_t>(n);
   const std::span<FeatureContact *const> group(members, count);
   detail::PatchCut cut;
-  if (!(area > 0) || !detail::share_patch(poly, nf, -n_body, reach - base, area, std::span<const Vec3>(points, count),
-                                          group, centre, cut))
+  if (!detail::share_patch(poly, nf, -n_body, reach - base, area, std::span<const Vec3>(points, count), group, centre,
+                           cut))
     return;
-  detail::set_patch_blend(group, nf, n_body, sin_tol, centre, cut, pa.q, pa.x, wall.point, false);
+  detail::set_patch_blend(group, nf, n_body, opt.sin_tol(), opt.sin_half_tol(), centre, cut, pa.q, pa.x, wall.point,
+                          false);
   for (int k = 0; k < n; ++k) {
     members[k]->face_face = true;
     members[k]->face_a = best_f;
@@ -103,7 +105,7 @@ void detect_wall(const CoreView &a, const Pose &pa, const Wall &wall, const Dete
     if (h < reach && vertex_cone_accepts(a, i, toward_wall, opt.sin_tol()))
       append_wall_contact(a, pa, wall, i, h, !vertex_cone_accepts(a, i, toward_wall, kStrictConeSin), out);
   }
-  group_wall_face(a, pa, wall, reach, opt.sin_tol(), opt.cos_tol(), out);
+  group_wall_face(a, pa, wall, reach, opt, out);
   detail::drop_tolerant_singles(out);
 }
 

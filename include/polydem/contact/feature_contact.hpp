@@ -4,8 +4,9 @@
 // its type is the unordered pair of kinds: vertex–vertex, vertex–edge, edge–edge, vertex–face.
 // Contacts whose features lie on a pair of antiparallel faces (within the detector's angular
 // tolerance α) form one face–face contact (the corners of the faces' overlap polygon P) when the
-// part P₊ of P where the overlap is positive has an area; each then carries face_face = true, the
-// two face ids and the patch's integrals over P₊ (overlap_polygon.hpp, docs/theory.md §10).
+// part P₊ of P where the overlap is positive is more than a tenth of P; each then carries
+// face_face = true, the two face ids and the patch's integrals over P₊ (overlap_polygon.hpp,
+// docs/theory.md §10).
 // Geometry in the world frame: normal n (unit, from A to B), overlap δ = r_A + r_B − d ≥ 0 with d
 // the core distance, contact point midway through the overlap, lever arms from the mass centres.
 
@@ -77,9 +78,10 @@ public:
   Real candidate_skin() const { return candidate_skin_; }
   Real sin_tol() const { return sin_tol_; }
   Real cos_tol() const { return cos_tol_; }
+  Real sin_half_tol() const { return sin_half_tol_; } ///< sin(α/2): where the face–face blend starts
 
 private:
-  Real parallel_tol_, candidate_skin_, sin_tol_, cos_tol_;
+  Real parallel_tol_, candidate_skin_, sin_tol_, cos_tol_, sin_half_tol_;
 };
 
 /// The normal-cone slack (sin of the angle) within which a contact counts as strictly accepted: a
