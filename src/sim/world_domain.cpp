@@ -38,8 +38,21 @@ struct CellCost {
   std::int64_t cost;
 };
 
-/// Per-cell cost of this rank's bodies: 2 per body plus 1 per feature contact of its pairs.
-constexpr std::int64_t kBodyCost = 2;
+/// The partition's cost model (docs/architecture.md §9.3), in units of about 2.5 CPU cycles of the
+/// work each item took per step, measured pair by pair on the loaded demo bed. (Units this fine
+/// keep the partitioners' weight of 1 per empty cell small beside the bodies' costs.)
+constexpr std::int64_t kBodyCost = 280;     ///< a body: integration and its share of the neighbour phase
+constexpr std::int64_t kApartPairCost = 10; ///< a pair whose cache proves it apart
+constexpr std::int64_t kNearPairCost = 240; ///< a pair (or wall candidate) looked at …
+constexpr std::int64_t kListedCost = 10;    ///< … plus this per listed feature pair
+constexpr std::int64_t kContactCost = 100;  ///< per feature contact: its law
+constexpr std::int64_t kPatchCost = 1240;   ///< a face–face pressure patch: its polygon and integrals
+
+/// The cost of one pair or wall candidate at the last force evaluation.
+std::int64_t contact_cost(bool apart, int listed, int contacts, bool patch) {
+  if (apart) return kApartPairCost;
+  return kNearPairCost + kListedCost * listed + kContactCost * contacts + (patch ? kPatchCost : 0);
+}
 
 } // namespace
 
@@ -80,8 +93,22 @@ void World::partition_cells(bool first) {
   }
   // Cost per cell, summed over the ranks (integers: every rank gets the same sums).
   std::vector<std::int64_t> per_body(store_.n_owned(), kBodyCost);
-  for (size_t p = 0; p < pairs_.size() && p < pair_results_.size(); ++p)
-    if (pairs_[p].a < store_.n_owned()) per_body[pairs_[p].a] += pair_results_[p].contacts;
+  const int n_owned = store_.n_owned();
+  // Each pair's cost goes to the body that computes it (not a big one); the arrays are those of
+  // the last force evaluation (none before the first).
+  if (pair_patch_.size() == pairs_.size())
+    for (size_t p = 0; p < pairs_.size(); ++p) {
+      const contact::PairCache &cache = caches_[p];
+      const int a = pairs_[p].a, i = a < n_owned && !big_[a] ? a : pairs_[p].b;
+      if (i >= n_owned || big_[i]) continue;
+      per_body[i] += contact_cost(cache.state == contact::PairCache::State::Apart,
+                                  cache.count[0] + cache.count[1] + cache.count[2],
+                                  contact_offsets_[p + 1] - contact_offsets_[p], pair_patch_[p] >= 0);
+    }
+  if (wall_patch_.size() == wall_candidates_.size())
+    for (size_t k = 0; k < wall_candidates_.size(); ++k)
+      per_body[wall_candidates_[k][0]] +=
+          contact_cost(false, 0, wall_offsets_[k + 1] - wall_offsets_[k], wall_patch_[k] >= 0);
   std::vector<CellCost> mine;
   for (int i = 0; i < store_.n_owned(); ++i)
     if (!big_[i]) mine.push_back({grid_.cell_of(store_.x[i]), per_body[i]});
@@ -89,7 +116,9 @@ void World::partition_cells(bool first) {
   for (const CellCost &e : c.allgather<CellCost>(mine)) cost[e.cell] += e.cost;
   if (!first) {
     imbalance_ = domain::imbalance(cell_owner_, cost, c.size());
-    if (steps_ - partitioned_at_ < opt_.domain.rebalance_every || imbalance_ <= opt_.domain.rebalance_threshold) return;
+    // The first partition saw the bodies only: the first build with pair costs may redo it.
+    const bool due = !costed_partition_ || steps_ - partitioned_at_ >= opt_.domain.rebalance_every;
+    if (!due || imbalance_ <= opt_.domain.rebalance_threshold) return;
   }
   // One rank partitions and broadcasts, so every rank holds the very same owners.
   std::vector<int> owner;
@@ -105,6 +134,7 @@ void World::partition_cells(bool first) {
   cell_owner_ = std::move(owner);
   imbalance_ = domain::imbalance(cell_owner_, cost, c.size());
   partitioned_at_ = steps_;
+  costed_partition_ = !first;
   ++partitions_;
 }
 

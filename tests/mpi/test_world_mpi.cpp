@@ -254,3 +254,42 @@ TEST(WorldMPI, RestartWithALoadedBigBodyContinuesBitwise) {
   sc.sleeper = true;
   expect_exact_restart(sc, 901, 1600);
 }
+
+TEST(WorldMPI, FirstPartitionIsRedoneOnceThePairsCostsAreKnown) {
+  // Two equal heaps of stones, one tight (its stones touch and list many feature pairs), one
+  // loose (none near another), in no gravity: the first partition counts bodies only and splits
+  // them evenly; the first neighbour-list build after start sees the tight heap's pairs and
+  // repartitions, although rebalance_every has not passed.
+  const parallel::Comm world = parallel::Comm::world();
+  if (world.size() == 1) GTEST_SKIP() << "one rank: nothing to partition";
+  sim::World w;
+  w.add_material({"soft granite", 2600, 2e8, 0.25, 0.5, 0.5});
+  w.add_shape(geometry::make_template("cube", geometry::box_core(0.016, 0.016, 0.016), 0.002));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<Real> u(-1, 1);
+  for (const auto &[x0, spacing] : {std::pair{0.03, 0.0195}, std::pair{0.33, 0.05}})
+    for (int iz = 0; iz < 4; ++iz)
+      for (int iy = 0; iy < 4; ++iy)
+        for (int ix = 0; ix < 4; ++ix) {
+          sim::BodyInit b;
+          b.x = {x0 + spacing * ix, 0.03 + spacing * iy, 0.05 + spacing * iz};
+          b.v = {0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng)};
+          w.add_body(b);
+        }
+  sim::Options o;
+  o.skin = 2e-3;
+  o.box = Box{{0, 0, 0}, {0.6, 0.25, 0.3}, {true, true, false}};
+  o.comm = world;
+  o.domain = {domain::Partitioner::Metis, 1.05, 1000000000};
+  o.dt = 1;
+  w.set_options(o);
+  o.dt = 0.3 * sim::critical_time_step(w).critical;
+  w.set_options(o);
+  w.start();
+  EXPECT_EQ(w.partitions(), 1);
+  while (w.neighbour_builds() < 2) w.step();
+  EXPECT_GT(w.contacts(), 20) << "the tight heap must touch";
+  EXPECT_EQ(w.partitions(), 2) << "the first build with the pairs' costs repartitions";
+  for (int s = 0; s < 200; ++s) w.step();
+  EXPECT_EQ(w.partitions(), 2) << "then rebalance_every holds";
+}

@@ -318,6 +318,7 @@ private:
   domain::CellGrid grid_;
   std::vector<int> cell_owner_;
   std::int64_t partitioned_at_ = 0;
+  bool costed_partition_ = false; ///< made with the pairs' costs (the first one sees the bodies only)
   int partitions_ = 0;
   Real imbalance_ = 1;
   std::vector<std::vector<int>> halo_send_; ///< per rank: the owned indices whose copies it holds, in order
