@@ -21,7 +21,11 @@ BallastSpec read_ballast(DeckTable t, const NameList &materials) {
                                              t.where(named ? "sieve" : "gradation")));
   if (named) {
     b.gradation = t.string("gradation");
+    b.band = t.string_or("band", b.band, {"mid", "coarse", "fine"});
   } else {
+    POLYDEM_VERIFY(!t.has("band"), fmt::format("{}: band picks a curve of a shipped gradation's band; with your "
+                                               "own sieve/passing table leave it out",
+                                               t.where("band")));
     POLYDEM_VERIFY(t.has("sieve") && t.has("passing"),
                    fmt::format("{}: a gradation table needs both sieve and passing", t.where("passing")));
     b.sieve = t.real_array("sieve", 2);

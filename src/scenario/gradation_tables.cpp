@@ -107,4 +107,19 @@ const NamedGradation &standard_gradation(std::string_view name) {
   throw Error(fmt::format("no gradation \"{}\"; the shipped gradations are: {}", name, names));
 }
 
+Band band_from_string(std::string_view s) {
+  if (s == "mid") return Band::Mid;
+  if (s == "coarse") return Band::Coarse;
+  if (s == "fine") return Band::Fine;
+  throw Error(fmt::format("gradation band \"{}\": expected mid, coarse or fine", s));
+}
+
+Gradation band_curve(const NamedGradation &g, Band band) {
+  if (band == Band::Mid) return g.table;
+  Gradation out{g.table.sieve, band == Band::Coarse ? g.lower : g.upper};
+  out.passing.front() = 0; // the coarse limit is 0 there already; the fine one as the mid-band's
+  validate(out);
+  return out;
+}
+
 } // namespace polydem::scenario

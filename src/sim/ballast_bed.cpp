@@ -14,7 +14,8 @@ namespace polydem::sim::detail {
 
 scenario::Gradation gradation_of(const io::BallastSpec &b) {
   try {
-    if (!b.gradation.empty()) return scenario::standard_gradation(b.gradation).table;
+    if (!b.gradation.empty())
+      return scenario::band_curve(scenario::standard_gradation(b.gradation), scenario::band_from_string(b.band));
     scenario::Gradation g{b.sieve, b.passing};
     scenario::validate(g);
     return g;

@@ -132,6 +132,7 @@ struct CheckpointSpec {
 struct BallastSpec {
   std::string material;
   std::string gradation;            ///< a shipped table's name; empty when sieve/passing are given
+  std::string band = "mid";         ///< of a shipped table: "mid", "coarse" or "fine" (its band's limits)
   std::vector<Real> sieve, passing; ///< m, fractions
   int count = 0;                    ///< stones generated (before trimming to the bed thickness)
   int shapes = 50;                  ///< Voronoi templates K

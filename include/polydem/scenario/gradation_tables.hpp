@@ -47,4 +47,14 @@ const std::vector<NamedGradation> &standard_gradations();
 /// unknown name and listing the shipped ones.
 const NamedGradation &standard_gradation(std::string_view name);
 
+/// Which curve of a shipped band: its mid-band table, its coarse limit (the lower limit of
+/// passing) or its fine limit (the upper limit, with the first sieve set to 0 as the mid-band's).
+enum class Band { Mid, Coarse, Fine };
+
+/// "mid", "coarse", "fine" (what a deck writes).
+Band band_from_string(std::string_view s);
+
+/// The curve `band` of `g`; each passes validate().
+Gradation band_curve(const NamedGradation &g, Band band);
+
 } // namespace polydem::scenario

@@ -54,6 +54,7 @@ TEST_F(BallastDeckTest, MinimalBallastDeckAndDefaults) {
   EXPECT_TRUE(c.particles.empty());
   EXPECT_TRUE(c.shapes.empty());
   EXPECT_EQ(c.ballast->gradation, "TBT2140-special");
+  EXPECT_EQ(c.ballast->band, "mid");
   EXPECT_EQ(c.ballast->shapes, 50);
   EXPECT_EQ(c.ballast->radius_fraction, 0.05);
   EXPECT_EQ(c.ballast->radius, 0);
@@ -85,6 +86,11 @@ TEST_F(BallastDeckTest, RulesBetweenTablesAreErrorsNamingTheKey) {
        {{"+[ballast]", "sieve = [0.02, 0.04]\npassing = [0.0, 1.0]"}},
        "give exactly one of gradation"},
       {"BothRadii", {{"+[ballast]", "radius = 0.002\nradius_fraction = 0.05"}}, "at most one of radius"},
+      {"UnknownBand", {{"+[ballast]", "band = \"medium\""}}, "ballast.band: expected one of"},
+      {"BandOfOwnTable",
+       {{"[ballast]",
+         "material = \"granite\"\nsieve = [0.02, 0.04]\npassing = [0.0, 1.0]\ncount = 10\nband = \"coarse\"\n"}},
+       "ballast.band: band picks a curve of a shipped gradation's band"},
       {"NoMaterial",
        {{"[ballast]", "material = \"basalt\"\ngradation = \"x\"\ncount = 1\n"}},
        "no material \"basalt\""},

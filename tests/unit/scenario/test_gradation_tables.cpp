@@ -53,6 +53,44 @@ TEST(GradationTables, ShippedCurveIsTheMidBandInsideThePublishedBand) {
   }
 }
 
+TEST(GradationTables, BandCurvesAreThePublishedLimitsCoarseBelowMidBelowFine) {
+  for (const NamedGradation &g : scenario::standard_gradations()) {
+    SCOPED_TRACE(std::string(g.name));
+    const scenario::Gradation mid = scenario::band_curve(g, scenario::Band::Mid),
+                              coarse = scenario::band_curve(g, scenario::Band::Coarse),
+                              fine = scenario::band_curve(g, scenario::Band::Fine);
+    EXPECT_EQ(mid.passing, g.table.passing);
+    for (const scenario::Gradation *c : {&mid, &coarse, &fine}) {
+      EXPECT_EQ(c->sieve, g.table.sieve);
+      EXPECT_NO_THROW(scenario::validate(*c));
+    }
+    EXPECT_EQ(coarse.passing, g.lower); // the lower limit of passing: the coarsest curve allowed
+    EXPECT_EQ(fine.passing.front(), 0); // the fine limit with the mid-band's end adjustment
+    for (size_t k = 1; k < g.table.sieve.size(); ++k) {
+      SCOPED_TRACE(k);
+      EXPECT_EQ(fine.passing[k], g.upper[k]);
+      EXPECT_LE(coarse.passing[k], mid.passing[k]);
+      EXPECT_LE(mid.passing[k], fine.passing[k]);
+    }
+  }
+  // The special grade's band is wide: its limits differ from the mid-band curve inside.
+  const NamedGradation &special = scenario::standard_gradation("TBT2140-special");
+  EXPECT_LT(scenario::band_curve(special, scenario::Band::Coarse).passing[2], special.table.passing[2]);
+  EXPECT_GT(scenario::band_curve(special, scenario::Band::Fine).passing[2], special.table.passing[2]);
+}
+
+TEST(GradationTables, BandNamesAreMidCoarseFine) {
+  EXPECT_EQ(scenario::band_from_string("mid"), scenario::Band::Mid);
+  EXPECT_EQ(scenario::band_from_string("coarse"), scenario::Band::Coarse);
+  EXPECT_EQ(scenario::band_from_string("fine"), scenario::Band::Fine);
+  try {
+    scenario::band_from_string("medium");
+    ADD_FAILURE() << "no throw";
+  } catch (const Error &e) {
+    EXPECT_NE(std::string(e.what()).find("\"medium\": expected mid, coarse or fine"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GradationTables, NamesAreUniqueAndLookedUpExactly) {
   std::set<std::string> names;
   for (const NamedGradation &g : scenario::standard_gradations()) {

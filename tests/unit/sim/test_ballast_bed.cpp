@@ -213,6 +213,17 @@ TEST(BallastBed, GradationOfAShippedName) {
   EXPECT_EQ(g.passing, shipped.passing);
 }
 
+TEST(BallastBed, GradationOfAShippedNameTakesTheDecksBand) {
+  io::BallastSpec b;
+  b.where = "bed.toml:30:1: ballast";
+  b.gradation = "TBT2140-special";
+  b.band = "coarse";
+  const scenario::NamedGradation &shipped = scenario::standard_gradation("TBT2140-special");
+  EXPECT_EQ(sim::detail::gradation_of(b).passing, shipped.lower);
+  b.band = "fine";
+  EXPECT_EQ(sim::detail::gradation_of(b).passing, scenario::band_curve(shipped, scenario::Band::Fine).passing);
+}
+
 TEST(BallastBed, GradationOfAnUnknownNameNamesTheDeckKeyAndTheShippedNames) {
   io::BallastSpec b;
   b.where = "bed.toml:30:1: ballast";
