@@ -9,7 +9,8 @@
 # CKPT: a checkpoint of the full box once it has settled under the sleeper, e.g. (~5 min)
 #   polydem run run/ballast_box/ballast_box.toml --packing PACKING.h5 -o out/loaded \
 #     --set load.duration=0.03 --set checkpoint.every_time=0.36
-# (checkpoints at t = 0.36 s, 55 556 steps); UNTIL = 0.372 times 1852 steps of load.
+# (checkpoints at t = 0.36 s, 55 556 steps; keep in mind checkpoint.keep = 3 drops the oldest);
+# UNTIL = 0.372 times 1852 steps of load.
 # POLYDEM (default build/src/app/polydem), POLYDEM_B and PYTHON (default /usr/bin/python3) may be set.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"

@@ -6,7 +6,7 @@
 #
 #   tests/bench/strong_scaling.sh PACKING.h5 [WORK_DIR] [MAX_RANKS]
 #
-# PACKING.h5: `polydem pack run/ballast_box/ballast_box.toml -o out/ballast_box` (about 25 min).
+# PACKING.h5: `polydem pack run/ballast_box/ballast_box.toml -o out/ballast_box` (about 5 min on 2 ranks).
 # POLYDEM (default build/src/app/polydem) and PYTHON (default /usr/bin/python3) may be set.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
