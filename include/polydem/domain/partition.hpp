@@ -1,8 +1,9 @@
 #pragma once
-// Partitioning the cell grid among ranks. Input: a cost per cell (its bodies' measured work:
-// docs/architecture.md §9.3; integers, so every rank computes the same partition from the same weights); output: the
-// owner rank of every cell. Both partitioners are deterministic functions of (grid, weights, parts). Results of a run
-// never depend on the partition (DESIGN.md §4) — only its speed does.
+// Partitioning the cell grid among ranks. Input: a cost per cell (its bodies' measured work,
+// docs/architecture.md §9.3; integers, so every rank computes the same partition from the same
+// weights); output: the owner rank of every cell. Both partitioners are deterministic functions
+// of (grid, weights, parts). Results of a run never depend on the partition (DESIGN.md §4) —
+// only its speed does.
 //  - Metis: METIS_PartGraphKway on the graph of face-adjacent cells (periodic axes wrap), vertex
 //    weights = cost + 1 (an empty cell still costs a little), fixed seed. Where METIS leaves a part
 //    without a cell of cost > 0, the result is Bisection's instead.
