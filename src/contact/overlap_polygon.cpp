@@ -67,12 +67,19 @@ void chords(const OverlapPolygon &poly, const Real *s, const Vec3 &e2, const Rea
 } // namespace
 
 void clip_polygon(OverlapPolygon &poly, const Vec3 &g, Real c, bool cut) {
+  Real side[OverlapPolygon::kMax];
+  bool inside = true;
+  for (int k = 0; k < poly.n; ++k) {
+    side[k] = dot(g, poly.p[k]) + c;
+    inside = inside && side[k] >= 0;
+  }
+  if (inside) return; // nothing to cut (as often as not: a face's edge that P lies within)
   Vec3 p[OverlapPolygon::kMax];
   bool flag[OverlapPolygon::kMax];
   int n = 0;
   for (int k = 0; k < poly.n; ++k) {
     const int l = k + 1 < poly.n ? k + 1 : 0;
-    const Real sk = dot(g, poly.p[k]) + c, sl = dot(g, poly.p[l]) + c;
+    const Real sk = side[k], sl = side[l];
     if (sk >= 0 && n < OverlapPolygon::kMax) {
       p[n] = poly.p[k];
       flag[n++] = poly.cut[k];

@@ -14,8 +14,10 @@ void append(const PairContext &ctx, FeatureKind ka, int ia, FeatureKind kb, int 
     out.status = DetectStatus::Overflow;
     return;
   }
-  FeatureContact &c = out.contacts[out.count++];
-  c = FeatureContact{};
+  FeatureContact &c = out.contacts[out.count++]; // every field set here
+  c.face_face = false;
+  c.face_a = c.face_b = -1;
+  c.weight = 0;
   c.kind_a = ka;
   c.id_a = ia;
   c.kind_b = kb;

@@ -21,16 +21,14 @@ bool is_inertial(std::uint32_t flags) {
   return m == Motion::Free || m == Motion::Axis;
 }
 
-/// Appends a detection's contacts and, when some are face–face, its patch (else -1 to patch_of).
-void append(std::vector<contact::FeatureContact> &all, std::vector<contact::FacePatch> &patches,
-            std::vector<int> &patch_of, const contact::ContactBuffer &buf) {
+/// Appends a detection's contacts and, when some are face–face, its patch; returns the patch's
+/// place in `patches`, else -1.
+int append(std::vector<contact::FeatureContact> &all, std::vector<contact::FacePatch> &patches,
+           const contact::ContactBuffer &buf) {
   all.insert(all.end(), buf.contacts, buf.contacts + buf.count);
-  if (contact::has_face_face({buf.contacts, static_cast<size_t>(buf.count)})) {
-    patch_of.push_back(static_cast<int>(patches.size()));
-    patches.push_back(buf.patch);
-  } else {
-    patch_of.push_back(-1);
-  }
+  if (!contact::has_face_face({buf.contacts, static_cast<size_t>(buf.count)})) return -1;
+  patches.push_back(buf.patch);
+  return static_cast<int>(patches.size()) - 1;
 }
 
 const contact::FacePatch *patch_at(const std::vector<contact::FacePatch> &patches, const std::vector<int> &patch_of,
@@ -45,21 +43,22 @@ contact::Pose World::pose(int i) const { return {store_.x[i], store_.q[i], store
 void World::narrow_phase() {
   contact::FeatureContact scratch[contact::kMaxPairContacts];
   contact::ContactBuffer buf{scratch, contact::kMaxPairContacts, 0, contact::DetectStatus::Ok};
+  const size_t n_pairs = pairs_.size();
   contacts_buf_.clear();
-  contact_offsets_.assign(1, 0);
+  contact_offsets_.resize(n_pairs + 1); // written by index: push_back's calls were ~2 % of a step
+  contact_offsets_[0] = 0;
   patches_.clear();
-  pair_patch_.clear();
+  pair_patch_.resize(n_pairs);
   if (pair_lists_.wasteful()) pair_lists_.compact(caches_);
   advance_travel();
-  const size_t n_pairs = pairs_.size();
   for (size_t p = 0; p < n_pairs; ++p) {
     // The caches are too many for the CPU caches: ask for the next pairs' ahead of time.
     if (p + 16 < n_pairs) __builtin_prefetch(&caches_[p + 16]);
     const auto [a, b, dk] = pairs_[p];
     const Real travel = travel_[a] + travel_[b];
     if (!opt_.reference_detector && contact::proven_apart(caches_[p], travel)) {
-      contact_offsets_.push_back(static_cast<int>(contacts_buf_.size()));
-      pair_patch_.push_back(-1);
+      contact_offsets_[p + 1] = static_cast<int>(contacts_buf_.size());
+      pair_patch_[p] = -1;
       continue;
     }
     // B relative to A from unshifted coordinates plus the integer image offset (DESIGN.md §4).
@@ -77,8 +76,8 @@ void World::narrow_phase() {
     POLYDEM_VERIFY(buf.status == contact::DetectStatus::Ok,
                    fmt::format("particles gid {} and {}: more than {} feature contacts", store_.gid[a], store_.gid[b],
                                contact::kMaxPairContacts));
-    append(contacts_buf_, patches_, pair_patch_, buf);
-    contact_offsets_.push_back(static_cast<int>(contacts_buf_.size()));
+    pair_patch_[p] = append(contacts_buf_, patches_, buf);
+    contact_offsets_[p + 1] = static_cast<int>(contacts_buf_.size());
   }
   wall_contacts_.clear();
   wall_offsets_.assign(1, 0);
@@ -90,7 +89,7 @@ void World::narrow_phase() {
       throw Unstable(fmt::format("unstable at step {} (t = {:.6g} s): particle gid {} passed through wall '{}'; "
                                  "reduce the time step",
                                  steps_, time_, store_.gid[i], walls_[w].name));
-    append(wall_contacts_, wall_patches_, wall_patch_, buf);
+    wall_patch_.push_back(append(wall_contacts_, wall_patches_, buf));
     wall_offsets_.push_back(static_cast<int>(wall_contacts_.size()));
   }
 }

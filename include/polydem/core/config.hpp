@@ -8,6 +8,14 @@
 #define POLYDEM_HD
 #endif
 
+// Tiny hot kernels that must be inlined: in the large link-time-optimised units GCC keeps some
+// (the quaternion rotation) out of line, a call per use on the narrow phase's hot path.
+#if defined(__CUDACC__)
+#define POLYDEM_INLINE __forceinline__
+#else
+#define POLYDEM_INLINE [[gnu::always_inline]] inline
+#endif
+
 #include <cstdint>
 
 namespace polydem {

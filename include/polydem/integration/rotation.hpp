@@ -33,16 +33,24 @@ POLYDEM_HD inline void cos_sin(Real x, Real &c, Real &s) {
   s = std::sin(x);
 }
 
-/// Rotation of the body about its own principal axis `axis` (0, 1, 2) by `angle` (rad).
-POLYDEM_HD inline void rotate_about_body_axis(RotorState &s, int axis, Real angle) {
+/// Rotation of the body about its own principal axis `Axis` (0, 1, 2) by `angle` (rad). The axis
+/// is a template argument: the rotor's five sub-rotations compile to straight-line code.
+template <int Axis> POLYDEM_HD inline void rotate_about_body_axis(RotorState &s, Real angle) {
+  static_assert(Axis >= 0 && Axis < 3);
   Real c, sn;
   cos_sin(Real(0.5) * angle, c, sn);
-  const Quat r{c, axis == 0 ? sn : Real(0), axis == 1 ? sn : Real(0), axis == 2 ? sn : Real(0)};
-  s.q = s.q * r;
+  // q ← q · (c + sn e_Axis): the quaternion product without its terms in zero (the same values).
+  const Quat q = s.q;
+  if constexpr (Axis == 0)
+    s.q = {q.w * c - q.x * sn, q.w * sn + q.x * c, q.y * c + q.z * sn, q.z * c - q.y * sn};
+  else if constexpr (Axis == 1)
+    s.q = {q.w * c - q.y * sn, q.x * c - q.z * sn, q.w * sn + q.y * c, q.x * sn + q.z * c};
+  else
+    s.q = {q.w * c - q.z * sn, q.x * c + q.y * sn, q.y * c - q.x * sn, q.w * sn + q.z * c};
   // π ← rot_axis(−angle) π: components in the rotated body frame (double-angle forms of c, sn).
   const Real ca = c * c - sn * sn, sa = 2 * sn * c;
-  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
   Real p[3] = {s.pi.x, s.pi.y, s.pi.z};
+  constexpr int i = (Axis + 1) % 3, j = (Axis + 2) % 3;
   const Real pi_i = p[i], pi_j = p[j];
   p[i] = ca * pi_i + sa * pi_j;
   p[j] = -sa * pi_i + ca * pi_j;
@@ -51,11 +59,11 @@ POLYDEM_HD inline void rotate_about_body_axis(RotorState &s, int axis, Real angl
 
 /// One free-rotor step of length h (no torque); renormalises q.
 POLYDEM_HD inline void free_rotor_step(RotorState &s, const Vec3 &inertia, Real h) {
-  rotate_about_body_axis(s, 0, Real(0.5) * h * s.pi.x / inertia.x);
-  rotate_about_body_axis(s, 1, Real(0.5) * h * s.pi.y / inertia.y);
-  rotate_about_body_axis(s, 2, h * s.pi.z / inertia.z);
-  rotate_about_body_axis(s, 1, Real(0.5) * h * s.pi.y / inertia.y);
-  rotate_about_body_axis(s, 0, Real(0.5) * h * s.pi.x / inertia.x);
+  rotate_about_body_axis<0>(s, Real(0.5) * h * s.pi.x / inertia.x);
+  rotate_about_body_axis<1>(s, Real(0.5) * h * s.pi.y / inertia.y);
+  rotate_about_body_axis<2>(s, h * s.pi.z / inertia.z);
+  rotate_about_body_axis<1>(s, Real(0.5) * h * s.pi.y / inertia.y);
+  rotate_about_body_axis<0>(s, Real(0.5) * h * s.pi.x / inertia.x);
   s.q = normalized(s.q);
 }
 
