@@ -49,6 +49,7 @@ void World::narrow_phase() {
   contact_offsets_[0] = 0;
   patches_.clear();
   pair_patch_.resize(n_pairs);
+  touching_.clear();
   if (pair_lists_.wasteful()) pair_lists_.compact(caches_);
   advance_travel();
   for (size_t p = 0; p < n_pairs; ++p) {
@@ -78,6 +79,7 @@ void World::narrow_phase() {
                                contact::kMaxPairContacts));
     pair_patch_[p] = append(contacts_buf_, patches_, buf);
     contact_offsets_[p + 1] = static_cast<int>(contacts_buf_.size());
+    if (buf.count > 0) touching_.push_back(static_cast<int>(p));
   }
   wall_contacts_.clear();
   wall_offsets_.assign(1, 0);
@@ -116,20 +118,19 @@ void World::contact_laws() {
   contacts_ = 0;
   max_ratio_ = max_overlap_ = 0;
   int worst_pair = -1, worst_wall = -1; // where max δ/r is
-  pair_results_.resize(pairs_.size());
-  for (size_t p = 0; p < pairs_.size(); ++p) {
+  POLYDEM_VERIFY(pair_results_.size() == pairs_.size(), "World: the pairs changed without build_pairs");
+  // Most listed pairs do not touch: only the last step's touching pairs need their results zeroed.
+  for (const int p : lawed_) pair_results_[p] = interactions::PairResult{};
+  for (const int p : touching_) {
     const std::span<const contact::FeatureContact> c(contacts_buf_.data() + contact_offsets_[p],
                                                      contacts_buf_.data() + contact_offsets_[p + 1]);
     interactions::PairResult &r = pair_results_[p];
-    if (c.empty()) { // most listed pairs do not touch
-      r = interactions::PairResult{};
-      continue;
-    }
     interactions::pair_forces(c, patch_at(patches_, pair_patch_, p), pair_setup(pairs_[p].a, pairs_[p].b), history_, r);
     contacts_ += r.contacts;
     max_overlap_ = std::max(max_overlap_, r.max_overlap);
-    if (r.worst >= 0 && !(r.max_overlap_ratio <= max_ratio_)) max_ratio_ = r.max_overlap_ratio, worst_pair = int(p);
+    if (r.worst >= 0 && !(r.max_overlap_ratio <= max_ratio_)) max_ratio_ = r.max_overlap_ratio, worst_pair = p;
   }
+  lawed_.assign(touching_.begin(), touching_.end());
   wall_results_.resize(wall_candidates_.size());
   for (size_t k = 0; k < wall_candidates_.size(); ++k) {
     const std::span<const contact::FeatureContact> c(wall_contacts_.data() + wall_offsets_[k],

@@ -137,6 +137,8 @@ void World::build_pairs() {
   pair_keys_ = std::move(keys);
   pairs_ = std::move(pairs);
   caches_.swap(caches);
+  pair_results_.assign(pairs_.size(), interactions::PairResult{});
+  lawed_.clear();
   pair_lists_.compact(caches_); // the lists in pair order; those of ended pairs dropped
 }
 

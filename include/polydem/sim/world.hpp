@@ -345,9 +345,11 @@ private:
   contact::PairListStore pair_lists_;            ///< the caches' feature-pair lists
   std::vector<int> contact_offsets_;             ///< CSR of the pairs' feature contacts in contacts_
   std::vector<contact::FeatureContact> contacts_buf_;
-  std::vector<int> pair_patch_;             ///< per pair: its face–face patch in patches_, or -1
-  std::vector<contact::FacePatch> patches_; ///< this step's pair patches
-  std::vector<interactions::PairResult> pair_results_;
+  std::vector<int> pair_patch_;                        ///< per pair: its face–face patch in patches_, or -1
+  std::vector<contact::FacePatch> patches_;            ///< this step's pair patches
+  std::vector<interactions::PairResult> pair_results_; ///< zero for the pairs without contact
+  std::vector<int> touching_; ///< this step's pairs with feature contacts, in order (narrow_phase)
+  std::vector<int> lawed_;    ///< the pairs whose results the last contact_laws wrote
   std::vector<std::array<int, 2>> wall_candidates_; ///< (particle, wall), sorted
   std::vector<int> wall_offsets_;
   std::vector<contact::FeatureContact> wall_contacts_;
