@@ -51,8 +51,9 @@ void accept_vertex_a(const PairContext &ctx, int i, const Vec3 &p_a, const Vec3 
                      const PointProjection &pr, ContactBuffer &out) {
   if (!(pr.dist > 0 && pr.dist < ctx.reach)) return;
   const Vec3 n = ctx.frame.dir_b_to_a((pr.q - p_b) / pr.dist);
-  if (!vertex_cone_accepts(ctx.a, i, n, ctx.sin_tol)) return;
-  const bool tolerant = !vertex_cone_accepts(ctx.a, i, n, kStrictConeSin);
+  const Real lean = vertex_cone_lean(ctx.a, i, n);
+  if (lean > ctx.sin_tol) return;
+  const bool tolerant = lean > kStrictConeSin;
   append(ctx, FeatureKind::Vertex, i, kb, ib, type_with_vertex(kb), p_a, ctx.frame.b_to_a(pr.q), n, pr.dist, tolerant,
          out);
 }
@@ -63,8 +64,9 @@ void accept_vertex_b(const PairContext &ctx, int j, const Vec3 &p_a, FeatureKind
   if (!(pr.dist > 0 && pr.dist < ctx.reach)) return;
   const Vec3 n = (p_a - pr.q) / pr.dist;
   const Vec3 n_b = ctx.frame.dir_a_to_b(-n);
-  if (!vertex_cone_accepts(ctx.b, j, n_b, ctx.sin_tol)) return;
-  const bool tolerant = !vertex_cone_accepts(ctx.b, j, n_b, kStrictConeSin);
+  const Real lean = vertex_cone_lean(ctx.b, j, n_b);
+  if (lean > ctx.sin_tol) return;
+  const bool tolerant = lean > kStrictConeSin;
   append(ctx, ka, ia, FeatureKind::Vertex, j, type_with_vertex(ka), pr.q, p_a, n, pr.dist, tolerant, out);
 }
 
@@ -124,10 +126,11 @@ void edge_edge_contact(const PairContext &ctx, int ea, const MappedEdge &mb, Con
   if (!(pr.dist > 0 && pr.dist < ctx.reach)) return;
   const Vec3 n = (pr.pb - pr.pa) / pr.dist;
   const Vec3 n_b = ctx.frame.dir_a_to_b(-n);
-  if (!edge_cone_accepts(ctx.a, ea, n, ctx.sin_tol)) return;
-  if (!edge_cone_accepts(ctx.b, eb, n_b, ctx.sin_tol)) return;
-  const bool tolerant =
-      !edge_cone_accepts(ctx.a, ea, n, kStrictConeSin) || !edge_cone_accepts(ctx.b, eb, n_b, kStrictConeSin);
+  const Real lean_a = edge_cone_lean(ctx.a, ea, n);
+  if (lean_a > ctx.sin_tol) return;
+  const Real lean_b = edge_cone_lean(ctx.b, eb, n_b);
+  if (lean_b > ctx.sin_tol) return;
+  const bool tolerant = lean_a > kStrictConeSin || lean_b > kStrictConeSin;
   append(ctx, FeatureKind::Edge, ea, FeatureKind::Edge, eb, ContactType::EdgeEdge, pr.pa, pr.pb, n, pr.dist, tolerant,
          out);
 }

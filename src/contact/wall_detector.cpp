@@ -102,8 +102,9 @@ void detect_wall(const CoreView &a, const Pose &pa, const Wall &wall, const Dete
       out.count = 0;
       return;
     }
-    if (h < reach && vertex_cone_accepts(a, i, toward_wall, opt.sin_tol()))
-      append_wall_contact(a, pa, wall, i, h, !vertex_cone_accepts(a, i, toward_wall, kStrictConeSin), out);
+    if (!(h < reach)) continue;
+    const Real lean = vertex_cone_lean(a, i, toward_wall);
+    if (!(lean > opt.sin_tol())) append_wall_contact(a, pa, wall, i, h, lean > kStrictConeSin, out);
   }
   group_wall_face(a, pa, wall, reach, opt, out);
   detail::drop_tolerant_singles(out);

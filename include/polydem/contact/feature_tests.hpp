@@ -13,6 +13,7 @@
 // angular tolerance α of the feature's normal cone: n·u_k ≤ sin α (vertex), n·t_k ≤ sin α (edge).
 
 #include <algorithm>
+#include <limits>
 
 #include "polydem/contact/pair_frame.hpp"
 
@@ -102,22 +103,30 @@ POLYDEM_HD inline Real vertex_owner_gap(const CoreView &c, Real s, int i, const 
   return gap;
 }
 
-/// n: unit, body frame, pointing away from the core.
-POLYDEM_HD inline bool vertex_cone_accepts(const CoreView &c, int i, const Vec3 &n, Real sin_tol) {
+/// How far the unit n (body frame, pointing away from the core) leans out of vertex i's normal
+/// cone: the largest n·u over the unit edge directions u leaving i (−∞ for none). The cone with
+/// tolerance sin α accepts n when the lean is not above sin α: one pass serves both tolerances.
+POLYDEM_HD inline Real vertex_cone_lean(const CoreView &c, int i, const Vec3 &n) {
+  Real lean = -std::numeric_limits<Real>::infinity();
   for (int k = c.vertex_edge_offsets[i]; k < c.vertex_edge_offsets[i + 1]; ++k) {
     const int e = c.vertex_edges[k];
-    const Real t = dot(n, c.edge_dirs[e]);
-    if ((c.edges[2 * e] == i ? t : -t) > sin_tol) return false;
+    const Real t = dot(n, c.edge_dirs[e]), out = c.edges[2 * e] == i ? t : -t;
+    if (out > lean) lean = out;
   }
-  return true;
+  return lean;
 }
 
-POLYDEM_HD inline bool edge_cone_accepts(const CoreView &c, int e, const Vec3 &n, Real sin_tol) {
+/// The same for edge e's normal wedge: the largest n·t over its faces' inward half-edge normals t
+/// (the wedge with tolerance sin α accepts n when the lean is not above sin α).
+POLYDEM_HD inline Real edge_cone_lean(const CoreView &c, int e, const Vec3 &n) {
+  Real lean = -std::numeric_limits<Real>::infinity();
   for (int side = 0; side < 2; ++side) {
     const int k = c.edge_face_half_edge[2 * e + side];
-    if (k >= 0 && dot(n, c.half_edge_inward[k]) > sin_tol) return false;
+    if (k < 0) continue;
+    const Real t = dot(n, c.half_edge_inward[k]);
+    if (t > lean) lean = t;
   }
-  return true;
+  return lean;
 }
 
 struct EdgeEdgeProjection {
