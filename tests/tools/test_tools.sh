@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # test_tools.sh CASE: one test of the ballast-box post-processing tools (tools/post/ballast_plots.py,
-# tools/post/friction_sweep.py, tools/friction_sweep.sh) on synthetic runs written by
-# make_fake_run.py, in a scratch directory. tests/tools/CMakeLists.txt registers every case below
-# with ctest (tools.<case>, label cli). Needs no polydem binary: friction_sweep.sh is run with a
-# stand-in. Python is $PYTHON (default /usr/bin/python3, with h5py, numpy and matplotlib).
+# tools/post/friction_sweep.py, tools/friction_sweep.sh, tools/post/slope_profile.py,
+# tools/slope_test.sh) on synthetic runs written by make_fake_run.py and make_fake_slope.py, in a
+# scratch directory. tests/tools/CMakeLists.txt registers every case below
+# with ctest (tools.<case>, label cli). Needs no polydem binary: friction_sweep.sh and slope_test.sh
+# are run with a stand-in. Python is $PYTHON (default /usr/bin/python3, with h5py, numpy and matplotlib).
 set -euo pipefail
 
 case_name=$1
@@ -13,6 +14,9 @@ fake="$source_dir/tests/tools/make_fake_run.py"
 plots="$source_dir/tools/post/ballast_plots.py"
 sweep="$source_dir/tools/post/friction_sweep.py"
 sweep_sh="$source_dir/tools/friction_sweep.sh"
+fake_slope="$source_dir/tests/tools/make_fake_slope.py"
+slope="$source_dir/tools/post/slope_profile.py"
+slope_sh="$source_dir/tools/slope_test.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -193,6 +197,101 @@ SH
   expect_text out "sweep2/mu_0.5: mu = 0.5"
   expect_fail "is not an executable polydem" env POLYDEM=./missing bash "$sweep_sh" deck.toml pack.h5 s 0.5
   expect_fail "nodeck.toml: no such deck" env POLYDEM=./polydem bash "$sweep_sh" nodeck.toml pack.h5 s 0.5
+}
+
+fake_slope() { "$python" "$fake_slope" "$@" >/dev/null || fail "make_fake_slope.py $* failed"; }
+
+# row_at FILE THETA: slope.txt's row of the run at that angle
+row_at() { grep -E "^ *$2 " "$1" || fail "$1 has no row for theta $2:"$'\n'"$(cat "$1")"; }
+
+# Stones at heights 0, 0.1, ..., 0.4 m moved by shear * z down the slope (some across the periodic
+# boundary): mean, lowest band and highest band are shear * 0.2, 0 and shear * 0.4.
+case_slope_profile_known_shift() {
+  fake_slope packing pack.h5
+  fake_slope run a --packing pack.h5 --shear 0.1 --rise 0.001 --ke-rising
+  fake_slope run b --packing pack.h5 --gravity "[0.0, 3.3552, -9.2184]" --shear 0.05
+  expect_ok "$python" "$slope" pack.h5 a b -o res
+  expect_png res/slope.png
+  diff <(sed '$d' out) res/slope.txt >/dev/null || fail "stdout does not show slope.txt: $(cat out)"
+  # by angle: b (20 degrees, down the slope along y) first
+  [[ $(awk 'NR > 1 {print $1}' res/slope.txt | tr '\n' ' ') == "20.00 30.00 " ]] ||
+    fail "rows not by angle: $(cat res/slope.txt)"
+  row_at res/slope.txt 20.00 | grep -qE "^ +20\.00 +10\.00 +0\.00 +20\.00 +0\.00 .* falling +b$" ||
+    fail "20 degrees: expected mean 10, bottom 0, top 20 mm, no rise, falling: $(row_at res/slope.txt 20.00)"
+  row_at res/slope.txt 30.00 | grep -qE "^ +30\.00 +20\.00 +0\.00 +40\.00 +1\.00 +1\.[0-9]+e-03 rising +a$" ||
+    fail "30 degrees: expected mean 20, bottom 0, top 40 mm, rise 1 mm, rising: $(row_at res/slope.txt 30.00)"
+  expect_ok "$python" "$slope" pack.h5 a --bands 1
+  expect_text slope.txt "20.00     20.00     20.00"
+}
+
+case_slope_profile_bad_inputs() {
+  fake_slope packing pack.h5
+  expect_fail "nopack.h5: no such file" "$python" "$slope" nopack.h5 a
+  mkdir empty
+  expect_fail "empty/final.h5: no such file" "$python" "$slope" pack.h5 empty
+  fake_slope run short --packing pack.h5 --drop 100
+  expect_fail "short/final.h5 lacks 1 of the packing's stones (gid 100" "$python" "$slope" pack.h5 short
+  fake_slope run up --packing pack.h5 --gravity "[1.0, 0.0, 9.0]"
+  expect_fail "up/final.h5: physics.gravity = [1.0, 0.0, 9.0]: expected a downward z component" \
+    "$python" "$slope" pack.h5 up
+  fake_slope run ok --packing pack.h5
+  rm ok/series.h5
+  expect_fail "ok/series.h5: no such file" "$python" "$slope" pack.h5 ok
+  expect_fail "--bands must be at least 1" "$python" "$slope" pack.h5 ok --bands 0
+}
+
+case_slope_test_sh_usage() {
+  for args in "" "deck.toml" "deck.toml pack.h5 slopedir"; do
+    # shellcheck disable=SC2086
+    run env POLYDEM=/nonexistent bash "$slope_sh" $args
+    [[ $rc -ne 0 ]] || fail "slope_test.sh $args succeeded"
+    grep -q "usage: " err || fail "slope_test.sh $args printed no usage: $(cat err)"
+  done
+  for bad in abc 90 -5; do
+    run env POLYDEM=/nonexistent bash "$slope_sh" deck.toml pack.h5 slopedir 30 "$bad"
+    [[ $rc -ne 0 ]] || fail "the angle $bad was accepted"
+    grep -q "ANGLE must be a number of degrees in \[0, 90), got '$bad'" err || fail "bad angle $bad: $(cat err)"
+  done
+  expect_fail "SLOPE_TIME must be a number > 0, got '0.0'" env SLOPE_TIME=0.0 bash "$slope_sh" d p s 30
+  expect_fail "GRAVITY must be a number > 0, got 'g'" env GRAVITY=g bash "$slope_sh" d p s 30
+  expect_ok bash "$slope_sh" --help
+  expect_text out "usage: "
+  [[ ! -e slopedir ]] || fail "an output directory was made"
+}
+
+# slope_test.sh end to end with a stand-in polydem that writes a fake run for the gravity it is
+# given and logs its arguments.
+case_slope_test_sh_fake_polydem() {
+  cat >polydem <<SH
+#!/usr/bin/env bash
+set -euo pipefail
+echo "\$*" >>"$work/calls"
+out= g=
+while [[ \$# -gt 0 ]]; do
+  case \$1 in
+    -o) out=\$2; shift ;;
+    --set) [[ \$2 == physics.gravity=* ]] && g=\${2#physics.gravity=}; shift ;;
+  esac
+  shift
+done
+exec "$python" "$fake_slope" run "\$out" --packing "$work/pack.h5" --gravity "\$g"
+SH
+  chmod +x polydem
+  fake_slope packing pack.h5
+  printf '[load]\nmin = 3.0e3\nduration = 30.0\n' >deck.toml
+  printf '[load]\nmin = 3.0e3\ncycles = 3\n' >cycles.toml
+  expect_ok env POLYDEM=./polydem bash "$slope_sh" deck.toml pack.h5 slope 40 30
+  expect_png slope/slope.png
+  [[ $(awk 'NR > 1 {print $1, $NF}' slope/slope.txt | tr '\n' ' ') == "30.00 slope/theta_30 40.00 slope/theta_40 " ]] ||
+    fail "expected rows for 30 and 40 degrees: $(cat slope/slope.txt)"
+  expect_text calls "run deck.toml --packing pack.h5 -o slope/theta_40 --set physics.gravity=[6.3057" \
+    '--set sleeper.material="slope_lid"' "--set materials.slope_lid.friction=0.0" "--set sleeper.mass=1.0" \
+    "--set load.min=0.0 --set load.max=1.0" "--set load.settle=0.0" "--set load.duration=0.3"
+  rm calls
+  expect_ok env POLYDEM=./polydem SLOPE_TIME=0.25 RUN_PREFIX="env X=1" bash "$slope_sh" cycles.toml pack.h5 s2 20
+  expect_text calls "--set load.cycles=3"
+  expect_fail "is not an executable polydem" env POLYDEM=./missing bash "$slope_sh" deck.toml pack.h5 s 30
+  expect_fail "nodeck.toml: no such deck" env POLYDEM=./polydem bash "$slope_sh" nodeck.toml pack.h5 s 30
 }
 
 declare -F "case_$case_name" >/dev/null || fail "unknown case"
