@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# slope_test.sh DECK PACKING OUT_DIR ANGLE [ANGLE ...]: the bed's friction angle as an infinite
+# slope_test.sh DECK PACKING OUT_DIR ANGLE [ANGLE ...] [-- RUN_ARGS ...]: the bed's friction angle as an infinite
 # slope (docs/ballast.md §9). For each ANGLE θ (degrees) one `polydem run DECK --packing PACKING`
 # with gravity tilted by θ in x — the box is periodic in x and y, so the bed is an endless slope on
 # the floor — and the sleeper made a frictionless 1 kg lid that carries nothing; then
 # tools/post/slope_profile.py on all the runs writes OUT_DIR/slope.txt and OUT_DIR/slope.png.
+# RUN_ARGS after `--` go to every `polydem run` (e.g. --set materials.ballast.friction=0.8).
 #
 #   bash tools/slope_test.sh run/ballast_box/ballast_box.toml out/ballast_box/packing.h5 out/slope 30 35 40
 #
@@ -14,9 +15,9 @@
 set -euo pipefail
 
 usage() {
-  echo "usage: bash tools/slope_test.sh DECK PACKING OUT_DIR ANGLE [ANGLE ...]" >&2
+  echo "usage: bash tools/slope_test.sh DECK PACKING OUT_DIR ANGLE [ANGLE ...] [-- RUN_ARGS ...]" >&2
   echo "  runs \${POLYDEM:-build/src/app/polydem} run DECK --packing PACKING -o OUT_DIR/theta_ANGLE" \
-    "with gravity tilted by ANGLE degrees in x (0 <= ANGLE < 90)," >&2
+    "with gravity tilted by ANGLE degrees in x (0 <= ANGLE < 90) and RUN_ARGS," >&2
   echo "  then writes OUT_DIR/slope.txt and OUT_DIR/slope.png" >&2
 }
 
@@ -34,6 +35,18 @@ deck=$1
 packing=$2
 out_dir=$3
 shift 3
+angles=()
+while [[ $# -gt 0 && $1 != -- ]]; do
+  angles+=("$1")
+  shift
+done
+[[ $# -gt 0 ]] && shift # the --
+run_args=("$@")
+if [[ ${#angles[@]} -eq 0 ]]; then
+  echo "slope_test.sh: expected at least one ANGLE before --" >&2
+  usage
+  exit 2
+fi
 polydem=${POLYDEM:-build/src/app/polydem}
 python=${PYTHON:-/usr/bin/python3}
 slope_time=${SLOPE_TIME:-0.3}
@@ -42,7 +55,7 @@ read -r -a prefix <<<"${RUN_PREFIX:-}"
 reader="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/post/slope_profile.py"
 
 number='^([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$'
-for angle in "$@"; do
+for angle in "${angles[@]}"; do
   if ! [[ $angle =~ $number ]] || ! "$python" -c "import sys; sys.exit(not 0 <= float(sys.argv[1]) < 90)" "$angle"; then
     echo "slope_test.sh: ANGLE must be a number of degrees in [0, 90), got '$angle'" >&2
     usage
@@ -73,7 +86,7 @@ fi
 
 mkdir -p "$out_dir"
 runs=()
-for angle in "$@"; do
+for angle in "${angles[@]}"; do
   run_dir="$out_dir/theta_$angle"
   g=$("$python" -c "import math, sys; a = math.radians(float(sys.argv[1])); g = float(sys.argv[2])
 print(f'[{g * math.sin(a)!r}, 0.0, {-g * math.cos(a)!r}]')" "$angle" "$gravity")
@@ -83,7 +96,7 @@ print(f'[{g * math.sin(a)!r}, 0.0, {-g * math.cos(a)!r}]')" "$angle" "$gravity")
     --set materials.slope_lid.poisson=0.3 --set materials.slope_lid.friction=0.0 \
     --set materials.slope_lid.restitution=0.5 --set 'sleeper.material="slope_lid"' --set sleeper.mass=1.0 \
     --set load.min=0.0 --set load.max=1.0 --set load.ramp=0.05 --set load.settle=0.0 \
-    --set load.frequency=10.0 --set "$length"
+    --set load.frequency=10.0 --set "$length" "${run_args[@]}"
   runs+=("$run_dir")
 done
 "$python" "$reader" "$packing" "${runs[@]}" -o "$out_dir"

@@ -252,6 +252,7 @@ case_slope_test_sh_usage() {
     [[ $rc -ne 0 ]] || fail "the angle $bad was accepted"
     grep -q "ANGLE must be a number of degrees in \[0, 90), got '$bad'" err || fail "bad angle $bad: $(cat err)"
   done
+  expect_fail "at least one ANGLE before --" env POLYDEM=/nonexistent bash "$slope_sh" d p s -- --set a=1
   expect_fail "SLOPE_TIME must be a number > 0, got '0.0'" env SLOPE_TIME=0.0 bash "$slope_sh" d p s 30
   expect_fail "GRAVITY must be a number > 0, got 'g'" env GRAVITY=g bash "$slope_sh" d p s 30
   expect_ok bash "$slope_sh" --help
@@ -288,8 +289,10 @@ SH
     '--set sleeper.material="slope_lid"' "--set materials.slope_lid.friction=0.0" "--set sleeper.mass=1.0" \
     "--set load.min=0.0 --set load.max=1.0" "--set load.settle=0.0" "--set load.duration=0.3"
   rm calls
-  expect_ok env POLYDEM=./polydem SLOPE_TIME=0.25 RUN_PREFIX="env X=1" bash "$slope_sh" cycles.toml pack.h5 s2 20
-  expect_text calls "--set load.cycles=3"
+  expect_ok env POLYDEM=./polydem SLOPE_TIME=0.25 RUN_PREFIX="env X=1" bash "$slope_sh" cycles.toml pack.h5 s2 20 \
+    -- --set materials.ballast.friction=0.8
+  expect_text calls "--set load.cycles=3 --set materials.ballast.friction=0.8"
+  expect_text s2/slope.txt "20.00"
   expect_fail "is not an executable polydem" env POLYDEM=./missing bash "$slope_sh" deck.toml pack.h5 s 30
   expect_fail "nodeck.toml: no such deck" env POLYDEM=./polydem bash "$slope_sh" nodeck.toml pack.h5 s 30
 }
