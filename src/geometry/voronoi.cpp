@@ -6,9 +6,12 @@
 // A cell is kept only when it is genuine: its Voronoi flower (the union of the balls centred on its
 // vertices through its seed) lies inside the box. No point outside the box could then change the
 // cell, so it is an exact cell of the unbounded process; in particular it touches no wall.
-// Kept cells are visited in seed index order, scaled to unit equivalent diameter (6V/π)^(1/3) = 1,
-// eroded by r = radius_fraction and turned into templates; a cell too thin to erode is skipped.
+// Kept cells are visited in seed index order, stretched along x, y, z by opt.stretch (an affine
+// image of a convex cell is convex; its volume is V·s_x·s_y·s_z), scaled to unit equivalent diameter
+// (6V/π)^(1/3) = 1, eroded by r = radius_fraction and turned into templates; a cell too thin to
+// erode is skipped.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -36,6 +39,13 @@ void validate(const VoronoiOptions &opt) {
                      opt.radius_fraction < kMaxRadiusFraction,
                  fmt::format("voronoi: radius_fraction = {} is out of range; expected 0 <= radius_fraction < {}",
                              opt.radius_fraction, kMaxRadiusFraction));
+  const Vec3 &s = opt.stretch;
+  const Real lo = std::min({s.x, s.y, s.z}), hi = std::max({s.x, s.y, s.z});
+  POLYDEM_VERIFY(std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.z) && lo > 0 &&
+                     hi <= kMaxStretchRatio * lo,
+                 fmt::format("voronoi: stretch = [{}, {}, {}] is out of range; expected three factors > 0, the largest "
+                             "at most {} times the smallest",
+                             s.x, s.y, s.z, kMaxStretchRatio));
 }
 
 Vec3 seed_point(std::uint64_t seed, std::uint64_t batch, std::uint64_t index) {
@@ -59,12 +69,14 @@ bool genuine(const Vec3 &s, const std::vector<double> &rel) {
   return true;
 }
 
-/// The cell (vertex offsets from its seed) scaled to unit equivalent diameter.
-ConvexCore unit_cell(const std::vector<double> &rel, Real volume) {
-  const Real scale = std::cbrt(std::numbers::pi / (6 * volume));
+/// The cell (vertex offsets from its seed, of volume `volume`) stretched and scaled to unit
+/// equivalent diameter.
+ConvexCore unit_cell(const std::vector<double> &rel, Real volume, const Vec3 &stretch) {
+  const Real scale = std::cbrt(std::numbers::pi / (6 * volume * (stretch.x * stretch.y * stretch.z)));
   std::vector<Vec3> pts;
   pts.reserve(rel.size() / 3);
-  for (std::size_t k = 0; k + 2 < rel.size(); k += 3) pts.push_back(scale * Vec3{rel[k], rel[k + 1], rel[k + 2]});
+  for (std::size_t k = 0; k + 2 < rel.size(); k += 3)
+    pts.push_back(scale * Vec3{stretch.x * rel[k], stretch.y * rel[k + 1], stretch.z * rel[k + 2]});
   return convex_hull(pts);
 }
 
@@ -88,7 +100,7 @@ int add_batch(const VoronoiOptions &opt, std::uint64_t batch, std::vector<ShapeT
     const Vec3 &s = seeds[loop.pid()];
     cell.vertices(rel);
     if (!genuine(s, rel)) continue;
-    ConvexCore core = unit_cell(rel, cell.volume());
+    ConvexCore core = unit_cell(rel, cell.volume(), opt.stretch);
     try {
       core = erode(core, r);
     } catch (const Error &) {

@@ -1,6 +1,8 @@
 // The ballast-box tables of a run deck: [ballast], [packing], [sleeper], [load] (docs/ballast.md).
 
+#include <algorithm>
 #include <climits>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -40,6 +42,14 @@ BallastSpec read_ballast(DeckTable t, const NameList &materials) {
                              t.where("radius_fraction")));
   b.radius = t.real_or("radius", 0, positive("m"));
   b.radius_fraction = t.real_or("radius_fraction", b.radius_fraction, Range{0, 0.25, true, true, ""});
+  b.stretch = t.vec3_or("stretch", b.stretch);
+  const Vec3 &s = b.stretch;
+  const Real lo = std::min({s.x, s.y, s.z}), hi = std::max({s.x, s.y, s.z});
+  constexpr Real max_ratio = 4; // geometry::kMaxStretchRatio (io does not depend on geometry)
+  POLYDEM_VERIFY(std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.z) && lo > 0 && hi <= max_ratio * lo,
+                 fmt::format("{}: expected three factors > 0, the largest at most {:g} times the smallest, got [{:g}, "
+                             "{:g}, {:g}]",
+                             t.where("stretch"), max_ratio, s.x, s.y, s.z));
   t.finish();
   return b;
 }

@@ -23,6 +23,7 @@ StoneSet make_stones(const StoneOptions &opt) {
   vo.seed = opt.seed;
   vo.count = opt.shapes;
   vo.radius_fraction = opt.radius > 0 ? 0 : opt.radius_fraction;
+  vo.stretch = opt.stretch;
   const std::vector<geometry::ShapeTemplate> cells = geometry::voronoi_shapes(vo);
   std::vector<Real> unit_size;
   for (const geometry::ShapeTemplate &t : cells) unit_size.push_back(sieve_size(t, 1));

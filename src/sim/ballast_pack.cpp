@@ -129,7 +129,7 @@ PackPlan plan_packing(const io::RunConfig &cfg, const parallel::Comm &comm) {
   const io::PackingSpec &p = *cfg.packing;
   PackPlan plan;
   plan.gradation = gradation_of(b);
-  plan.set = scenario::make_stones({plan.gradation, b.count, b.shapes, b.seed, b.radius_fraction, b.radius});
+  plan.set = scenario::make_stones({plan.gradation, b.count, b.shapes, b.seed, b.radius_fraction, b.radius, b.stretch});
   const scenario::StoneSet &set = plan.set;
   plan.floor = floor_height(cfg);
   std::vector<Real> bound;

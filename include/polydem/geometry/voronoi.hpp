@@ -16,14 +16,20 @@ struct VoronoiOptions {
   std::uint64_t seed = 1;
   int count = 10;              ///< shapes wanted
   Real radius_fraction = 0.05; ///< dilation radius r as a fraction of the cell's equivalent diameter
+  /// Each cell's x, y, z multiplied by these (> 0, largest/smallest ≤ kMaxStretchRatio) before it
+  /// is scaled to unit size: [1.5, 1, 0.7] gives longer, flatter stones. [1, 1, 1]: the cells.
+  Vec3 stretch{1, 1, 1};
 };
+
+inline constexpr Real kMaxStretchRatio = 4;
 
 /// Erodes the convex polytope given by its vertices: each face plane moved inward by r.
 /// Throws polydem::Error when r leaves nothing (r above the inradius).
 ConvexCore erode(const ConvexCore &core, Real r);
 
-/// `count` shapes from interior cells of a random Voronoi tessellation, each scaled to unit
-/// equivalent diameter (the diameter of the sphere of equal volume) before erosion.
+/// `count` shapes from interior cells of a random Voronoi tessellation, each stretched by
+/// opt.stretch and scaled to unit equivalent diameter (the diameter of the sphere of equal volume)
+/// before erosion.
 std::vector<ShapeTemplate> voronoi_shapes(const VoronoiOptions &opt);
 
 /// Shape statistics: principal dimensions L ≥ I ≥ S (extents along the principal axes),

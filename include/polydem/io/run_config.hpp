@@ -139,6 +139,7 @@ struct BallastSpec {
   std::uint64_t seed = 1;
   Real radius_fraction = 0.05; ///< relative dilation: r = fraction · equivalent diameter
   Real radius = 0;             ///< > 0: absolute dilation r (m), the same for every stone
+  Vec3 stretch{1, 1, 1};       ///< the Voronoi cells' x, y, z stretched by these before sizing
   std::string where;           ///< "file:line:col: ballast"
 };
 

@@ -32,7 +32,8 @@ struct StoneOptions {
   int shapes = 50;
   std::uint64_t seed = 1;
   Real radius_fraction = 0.05;
-  Real radius = 0; ///< > 0: absolute r (m)
+  Real radius = 0;       ///< > 0: absolute r (m)
+  Vec3 stretch{1, 1, 1}; ///< of the Voronoi cells (geometry::VoronoiOptions::stretch)
 };
 
 struct StoneSet {

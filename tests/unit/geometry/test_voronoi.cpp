@@ -228,6 +228,41 @@ TEST(VoronoiTest, ShapeStatisticsArePlausibleForBallast) {
               nv, nf, el, fl);
 }
 
+Real mean_of(const std::vector<ShapeTemplate> &shapes, Real ShapeStats::*field) {
+  Real sum = 0;
+  for (const ShapeTemplate &t : shapes) sum += shape_stats(t).*field;
+  return sum / static_cast<Real>(shapes.size());
+}
+
+// A stretch is an affine map of each cell: [1, 1, 1] leaves every shape bit for bit; [2, 1, 0.5]
+// gives the same cells (as many vertices and faces: an affine image of a convex polytope) longer
+// and flatter (Zingg I/L and S/I fall), still of unit equivalent diameter.
+TEST(VoronoiTest, StretchMakesLongerFlatterCells) {
+  VoronoiOptions opt;
+  opt.seed = 5;
+  opt.count = 40;
+  const std::vector<ShapeTemplate> plain = voronoi_shapes(opt);
+  opt.stretch = {1, 1, 1};
+  const std::vector<ShapeTemplate> same = voronoi_shapes(opt);
+  for (std::size_t k = 0; k < plain.size(); ++k) EXPECT_TRUE(same_bits(plain[k], same[k])) << k;
+  opt.radius_fraction = 0;
+  const std::vector<ShapeTemplate> cells = voronoi_shapes(opt);
+  opt.stretch = {2, 1, 0.5};
+  const std::vector<ShapeTemplate> long_flat = voronoi_shapes(opt);
+  ASSERT_EQ(long_flat.size(), cells.size());
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    EXPECT_EQ(check_core(long_flat[k].core), "") << k;
+    EXPECT_EQ(long_flat[k].core.vertices.size(), cells[k].core.vertices.size()) << k;
+    EXPECT_EQ(long_flat[k].core.num_faces(), cells[k].core.num_faces()) << k;
+    EXPECT_NEAR(std::cbrt(6 * long_flat[k].mass.volume / std::numbers::pi), 1.0, 1e-12) << k;
+  }
+  const Real el = mean_of(long_flat, &ShapeStats::elongation), el0 = mean_of(cells, &ShapeStats::elongation);
+  const Real fl = mean_of(long_flat, &ShapeStats::flatness), fl0 = mean_of(cells, &ShapeStats::flatness);
+  EXPECT_LT(el, el0 - 0.15);
+  EXPECT_LT(fl, fl0 - 0.15);
+  std::printf("stretch [2, 1, 0.5]: mean elongation %.3f (cells %.3f), flatness %.3f (cells %.3f)\n", el, el0, fl, fl0);
+}
+
 TEST(VoronoiTest, RejectsOutOfRangeOptions) {
   VoronoiOptions opt;
   opt.count = 0;
@@ -238,6 +273,13 @@ TEST(VoronoiTest, RejectsOutOfRangeOptions) {
     const std::string msg = error_of([&] { voronoi_shapes(opt); });
     EXPECT_NE(msg.find("radius_fraction"), std::string::npos) << bad;
     EXPECT_NE(msg.find("0 <= radius_fraction < 0.25"), std::string::npos) << msg;
+  }
+  opt.radius_fraction = 0.05;
+  for (const Vec3 &bad : {Vec3{0, 1, 1}, Vec3{1, -1, 1}, Vec3{4.5, 1, 1}, Vec3{1, 1, std::nan("")}}) {
+    opt.stretch = bad;
+    const std::string msg = error_of([&] { voronoi_shapes(opt); });
+    EXPECT_NE(msg.find("stretch"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("at most 4 times the smallest"), std::string::npos) << msg;
   }
 }
 

@@ -58,6 +58,7 @@ TEST_F(BallastDeckTest, MinimalBallastDeckAndDefaults) {
   EXPECT_EQ(c.ballast->shapes, 50);
   EXPECT_EQ(c.ballast->radius_fraction, 0.05);
   EXPECT_EQ(c.ballast->radius, 0);
+  EXPECT_EQ(c.ballast->stretch, (Vec3{1, 1, 1}));
   EXPECT_EQ(c.packing->stiffness_factor, 0.01);
   EXPECT_EQ(c.load->cycles, 2);
   EXPECT_EQ(c.load->ramp, 0.05);
@@ -67,10 +68,11 @@ TEST_F(BallastDeckTest, MinimalBallastDeckAndDefaults) {
 TEST_F(BallastDeckTest, OwnGradationTableAndAbsoluteRadius) {
   const RunConfig c = read_run_config(write(
       make_deck(with({{"[ballast]", "material = \"granite\"\nsieve = [0.02, 0.04]\npassing = [0.0, 1.0]\ncount = 10\n"
-                                    "radius = 0.002\n"}}))));
+                                    "radius = 0.002\nstretch = [1.5, 1.0, 0.7]\n"}}))));
   EXPECT_TRUE(c.ballast->gradation.empty());
   EXPECT_EQ(c.ballast->sieve, (std::vector<Real>{0.02, 0.04}));
   EXPECT_EQ(c.ballast->radius, 0.002);
+  EXPECT_EQ(c.ballast->stretch, (Vec3{1.5, 1.0, 0.7}));
 }
 
 struct Bad {
@@ -87,6 +89,13 @@ TEST_F(BallastDeckTest, RulesBetweenTablesAreErrorsNamingTheKey) {
        "give exactly one of gradation"},
       {"BothRadii", {{"+[ballast]", "radius = 0.002\nradius_fraction = 0.05"}}, "at most one of radius"},
       {"UnknownBand", {{"+[ballast]", "band = \"medium\""}}, "ballast.band: expected one of"},
+      {"StretchNotPositive",
+       {{"+[ballast]", "stretch = [1.0, 0.0, 1.0]"}},
+       "ballast.stretch: expected three factors > 0"},
+      {"StretchTooUneven",
+       {{"+[ballast]", "stretch = [5.0, 1.0, 1.0]"}},
+       "at most 4 times the smallest, got [5, 1, 1]"},
+      {"StretchNotThree", {{"+[ballast]", "stretch = [1.5, 1.0]"}}, "ballast.stretch"},
       {"BandOfOwnTable",
        {{"[ballast]",
          "material = \"granite\"\nsieve = [0.02, 0.04]\npassing = [0.0, 1.0]\ncount = 10\nband = \"coarse\"\n"}},
