@@ -13,6 +13,7 @@
 #include "ballast_internal.hpp"
 #include "polydem/core/keyed_random.hpp"
 #include "polydem/core/timer.hpp"
+#include "polydem/geometry/voronoi.hpp"
 #include "polydem/scenario/ballast_stones.hpp"
 #include "polydem/scenario/column.hpp"
 #include "run_report.hpp"
@@ -160,6 +161,13 @@ io::Packing pack_ballast(const io::RunConfig &cfg, PackPlan plan, RunLog &log) {
   std::unique_ptr<World> w = std::move(plan.world);
   log.line(fmt::format("pack: {} stones ({} templates), column up to z = {:.3f} m over the floor at z = {:g} m",
                        b.count, set.templates.size(), column_top, floor));
+  std::vector<geometry::ShapeStats> stats;
+  for (const geometry::ShapeTemplate &t : set.templates) stats.push_back(geometry::shape_stats(t));
+  Real elongation = 0, flatness = 0;
+  for (const int k : set.shape) elongation += stats[k].elongation, flatness += stats[k].flatness;
+  log.line(fmt::format("pack: stone shapes: mean elongation I/L {:.3f}, flatness S/I {:.3f} (Zingg; ballast.stretch "
+                       "[{:g}, {:g}, {:g}])",
+                       elongation / b.count, flatness / b.count, b.stretch.x, b.stretch.y, b.stretch.z));
   log.line(fmt::format("pack: deposition with G x {:g}, drag {:g} 1/s, dt = {:.4g} s ({:g} x critical)",
                        p.stiffness_factor, p.drag, plan.time_step.dt, p.dt_fraction));
   const Real gz = std::max(norm(cfg.gravity), Real(1e-12)), h = column_top - floor;

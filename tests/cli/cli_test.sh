@@ -548,6 +548,8 @@ case_pack_tiny_ok() {
   grep -Eq '^packing: [0-9]+ stones, [0-9.]+ kg, thickness [0-9.]+ m \(target 0\.02 m\), porosity 0\.[0-9]{3}$' o/log.txt ||
     fail "no porosity line in log.txt: $(cat o/log.txt)"
   grep -Eq '^packing: quasi-static after ' o/log.txt || fail "no quasi-static line in log.txt"
+  grep -Eq '^pack: stone shapes: mean elongation I/L 0\.[5-9][0-9]{2}, flatness S/I 0\.[5-9][0-9]{2} \(Zingg; ballast\.stretch \[1, 1, 1\]\)$' \
+    o/log.txt || fail "no stone shapes line in log.txt: $(grep '^pack:' o/log.txt)"
   # Each stage (deposit, settle, three stiffening steps from G x 0.01, relax) ends with its own phase
   # table and its neighbour-list builds.
   [[ $(grep -Ec '^pack: stiffening to G x (0\.03162|0\.1|0\.3162), dt = ' o/log.txt) -eq 3 ]] ||
